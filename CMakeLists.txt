@@ -1,0 +1,53 @@
+# Meccano_3: a header-only CGAL-style package. This file builds its examples, tests and benchmarks.
+cmake_minimum_required(VERSION 3.16)
+project(Meccano_3 VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# CGAL headers are heavy: reuse compiled objects across clean builds when ccache is there.
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+
+add_library(Meccano_3 INTERFACE)
+add_library(CGAL::Meccano_3 ALIAS Meccano_3)
+target_include_directories(Meccano_3 INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(Meccano_3 INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(Meccano_3 INTERFACE CGAL::TBB_support)
+endif()
+install(DIRECTORY include/ DESTINATION include)
+
+# CGAL's real data set (Debian package libcgal-demo), extracted into the build tree, never committed.
+set(MECCANO_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
+    "CGAL's data set (libcgal-demo)")
+set(MECCANO_DATA_DIR "${CMAKE_BINARY_DIR}/data/meshes")
+if(EXISTS "${MECCANO_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${MECCANO_DATA_DIR}/armadillo.off")
+  message(STATUS "Extracting CGAL's meshes from ${MECCANO_CGAL_DATA_ARCHIVE}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf "${MECCANO_CGAL_DATA_ARCHIVE}" data/meshes
+                  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}" RESULT_VARIABLE untar_result)
+  if(NOT untar_result EQUAL 0)
+    message(FATAL_ERROR "Could not extract ${MECCANO_CGAL_DATA_ARCHIVE}")
+  endif()
+endif()
+if(NOT EXISTS "${MECCANO_DATA_DIR}/armadillo.off")
+  message(FATAL_ERROR "CGAL's data set is missing: install the Debian package libcgal-demo")
+endif()
+
+enable_testing()
+add_subdirectory(examples/Meccano_3)
+add_subdirectory(test/Meccano_3)
+add_subdirectory(benchmark/Meccano_3)

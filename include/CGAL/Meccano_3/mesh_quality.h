@@ -1,0 +1,253 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Quality and validity measures of tetrahedral meshes, the same for every mesher we compare:
+// the mean ratio, dihedral angles, inverted and degenerate tetrahedra, the boundary's topology and
+// its two-sided Hausdorff distance to a reference surface.
+
+#ifndef CGAL_MECCANO_3_MESH_QUALITY_H
+#define CGAL_MECCANO_3_MESH_QUALITY_H
+
+#include <CGAL/Meccano_3/Tetrahedron_soup.h>
+#include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
+
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/enum.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/tags.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Meccano_3 {
+
+namespace internal {
+
+using Vec3 = std::array<double, 3>;
+
+template <class Point>
+Vec3 to_vec(const Point& p)
+{
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Ref
+/// The mean ratio of the tetrahedron (p0, p1, p2, p3): q = 12 (3|V|)^(2/3) / sum of the squared edge
+/// lengths, 1 for the regular tetrahedron. It carries the sign of the volume V, so that an inverted
+/// tetrahedron has q < 0 and a flat one q = 0. This equals Knupp's algebraic measure
+/// 3 sigma^(2/3) / |A W^-1|_F^2 used by the meccano paper.
+inline double mean_ratio(const internal::Vec3& p0, const internal::Vec3& p1, const internal::Vec3& p2,
+                         const internal::Vec3& p3)
+{
+  using namespace internal;
+  const Vec3 a = sub(p1, p0), b = sub(p2, p0), c = sub(p3, p0);
+  const double det = dot(a, cross(b, c)); // 6 V
+  const Vec3 ab = sub(b, a), ac = sub(c, a), bc = sub(c, b);
+  const double squares = dot(a, a) + dot(b, b) + dot(c, c) + dot(ab, ab) + dot(ac, ac) + dot(bc, bc);
+  if(squares <= 0 || det == 0) return 0.;
+  const double q = 12. * std::cbrt(0.25 * det * det) / squares; // (3|V|)^(2/3) = (|det|/2)^(2/3)
+  return det > 0 ? q : -q;
+}
+
+/// \ingroup PkgMeccano3Ref
+template <class Point>
+double mean_ratio(const Point& p0, const Point& p1, const Point& p2, const Point& p3)
+{
+  using internal::to_vec;
+  return mean_ratio(to_vec(p0), to_vec(p1), to_vec(p2), to_vec(p3));
+}
+
+/// \ingroup PkgMeccano3Ref
+/// The six interior dihedral angles of a tetrahedron in degrees, at the edges
+/// (0,1), (0,2), (0,3), (1,2), (1,3), (2,3). A flat tetrahedron has angles of 0 or 180.
+inline std::array<double, 6> dihedral_angles(const internal::Vec3& p0, const internal::Vec3& p1,
+                                             const internal::Vec3& p2, const internal::Vec3& p3)
+{
+  using namespace internal;
+  const Vec3 p[4] = {p0, p1, p2, p3};
+  static const int opposite_face[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  Vec3 n[4]; // normal of the face opposite vertex k, pointing away from vertex k
+  for(int k = 0; k < 4; ++k) {
+    const Vec3& a = p[opposite_face[k][0]];
+    n[k] = cross(sub(p[opposite_face[k][1]], a), sub(p[opposite_face[k][2]], a));
+    if(dot(n[k], sub(p[k], a)) > 0) n[k] = {-n[k][0], -n[k][1], -n[k][2]};
+  }
+  // The dihedral angle at edge (i, j) lies between the faces opposite the two other vertices.
+  static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  std::array<double, 6> angles;
+  for(int e = 0; e < 6; ++e) {
+    int k = -1, l = -1;
+    for(int v = 0; v < 4; ++v)
+      if(v != edge[e][0] && v != edge[e][1]) (k < 0 ? k : l) = v;
+    const double norms = std::sqrt(dot(n[k], n[k]) * dot(n[l], n[l]));
+    const double c = norms > 0 ? std::clamp(-dot(n[k], n[l]) / norms, -1., 1.) : 1.;
+    angles[e] = std::acos(c) * 180. / 3.14159265358979323846;
+  }
+  return angles;
+}
+
+/// \ingroup PkgMeccano3Ref
+template <class Point>
+std::array<double, 6> dihedral_angles(const Point& p0, const Point& p1, const Point& p2, const Point& p3)
+{
+  using internal::to_vec;
+  return dihedral_angles(to_vec(p0), to_vec(p1), to_vec(p2), to_vec(p3));
+}
+
+/// \ingroup PkgMeccano3Ref
+/// Figures of a tetrahedral mesh. Inverted and degenerate tetrahedra are decided with CGAL's exact
+/// orientation predicate; the mean ratio statistics are signed (an inverted tetrahedron counts with
+/// q < 0); the histogram counts the positive qualities in 20 bins of width 0.05.
+struct Mesh_quality
+{
+  std::size_t tetrahedra = 0, vertices = 0;
+  std::size_t inverted = 0, degenerate = 0;
+  double min_mean_ratio = 0., mean_mean_ratio = 0.;
+  std::size_t below_0_1 = 0, below_0_2 = 0, below_0_3 = 0;
+  std::array<std::size_t, 20> histogram{};
+  double min_dihedral_angle = 0., max_dihedral_angle = 0.; ///< degrees
+  bool valid() const { return tetrahedra > 0 && inverted == 0 && degenerate == 0; }
+};
+
+/// \ingroup PkgMeccano3Ref
+/// Measures the tetrahedra (quadruples of indices into `points`).
+template <class PointRange, class TetrahedronRange>
+Mesh_quality measure_mesh_quality(const PointRange& points, const TetrahedronRange& tetrahedra)
+{
+  Mesh_quality m;
+  m.vertices = points.size();
+  m.min_mean_ratio = std::numeric_limits<double>::infinity();
+  m.min_dihedral_angle = 180.;
+  double sum = 0.;
+  for(const auto& t : tetrahedra) {
+    const auto &a = points[t[0]], &b = points[t[1]], &c = points[t[2]], &d = points[t[3]];
+    const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
+    if(o == CGAL::NEGATIVE) ++m.inverted;
+    else if(o == CGAL::COPLANAR) ++m.degenerate;
+    double q = mean_ratio(a, b, c, d);
+    if(o == CGAL::COPLANAR) q = 0.; // trust the exact predicate over the rounded volume
+    else if((q > 0) != (o == CGAL::POSITIVE)) q = -q;
+    ++m.tetrahedra;
+    sum += q;
+    m.min_mean_ratio = std::min(m.min_mean_ratio, q);
+    if(q < 0.1) ++m.below_0_1;
+    if(q < 0.2) ++m.below_0_2;
+    if(q < 0.3) ++m.below_0_3;
+    if(q > 0) ++m.histogram[std::min<std::size_t>(19, static_cast<std::size_t>(q * 20.))];
+    for(double angle : dihedral_angles(a, b, c, d)) {
+      m.min_dihedral_angle = std::min(m.min_dihedral_angle, angle);
+      m.max_dihedral_angle = std::max(m.max_dihedral_angle, angle);
+    }
+  }
+  if(m.tetrahedra == 0) {
+    m.min_mean_ratio = 0.;
+    m.min_dihedral_angle = 0.;
+  } else {
+    m.mean_mean_ratio = sum / static_cast<double>(m.tetrahedra);
+  }
+  return m;
+}
+
+/// \ingroup PkgMeccano3Ref
+/// Measures the cells of a C3T3's complex.
+template <class C3T3>
+Mesh_quality measure_mesh_quality(const C3T3& c3t3)
+{
+  using Point = typename C3T3::Triangulation::Geom_traits::Point_3;
+  Tetrahedron_soup<Point> soup;
+  c3t3_to_tetrahedron_soup(c3t3, soup);
+  return measure_mesh_quality(soup.points, soup.tetrahedra);
+}
+
+/// \ingroup PkgMeccano3Ref
+/// The topology of the boundary of a tetrahedral mesh: the faces of one tetrahedron only, which must
+/// form a closed manifold surface, and the faces of more than two tetrahedra, which must not exist.
+struct Boundary_check
+{
+  std::size_t boundary_triangles = 0, boundary_vertices = 0, boundary_edges = 0;
+  std::size_t overshared_faces = 0;   ///< faces of more than two tetrahedra
+  std::size_t border_edges = 0;       ///< boundary edges of one boundary triangle only
+  std::size_t non_manifold_edges = 0, non_manifold_vertices = 0;
+  std::size_t components = 0;
+  bool closed() const { return boundary_triangles > 0 && border_edges == 0; }
+  bool manifold() const { return overshared_faces == 0 && non_manifold_edges == 0 && non_manifold_vertices == 0; }
+};
+
+/// \ingroup PkgMeccano3Ref
+template <class TetrahedronRange>
+Boundary_check check_boundary(std::size_t number_of_points, const TetrahedronRange& tetrahedra)
+{
+  Boundary_check b;
+  const auto triangles = boundary_faces(tetrahedra, &b.overshared_faces);
+  const internal::Polygon_soup_topology t = internal::polygon_soup_topology(number_of_points, triangles);
+  b.boundary_triangles = triangles.size();
+  std::vector<char> used(number_of_points, 0);
+  for(const auto& tri : triangles)
+    for(std::uint32_t v : tri) used[v] = 1;
+  b.boundary_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+  b.boundary_edges = t.edges;
+  b.border_edges = t.border_edges;
+  b.non_manifold_edges = t.non_manifold_edges;
+  b.non_manifold_vertices = t.non_manifold_vertices;
+  b.components = t.components;
+  return b;
+}
+
+/// \ingroup PkgMeccano3Ref
+/// The two-sided approximate Hausdorff distance between the triangles (indices into `points`) and
+/// `surface`, with `PMP::approximate_Hausdorff_distance()`: about `samples` points are drawn on each
+/// side (with a fixed seed, so the figure is reproducible) besides the vertices and edges.
+template <class PointRange, class TriangleRange, class TriangleMesh>
+double two_sided_Hausdorff_distance(const PointRange& points, const TriangleRange& triangles,
+                                    const TriangleMesh& surface, std::size_t samples = 100000)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using Point = typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
+  // Only the points the triangles use: sampling takes every vertex of the mesh.
+  std::vector<std::size_t> index(points.size(), SIZE_MAX);
+  std::vector<Point> pts;
+  std::vector<std::array<std::size_t, 3>> tris;
+  tris.reserve(triangles.size());
+  for(const auto& t : triangles) {
+    std::array<std::size_t, 3> tri;
+    for(int i = 0; i < 3; ++i) {
+      if(index[t[i]] == SIZE_MAX) {
+        index[t[i]] = pts.size();
+        pts.push_back(points[t[i]]);
+      }
+      tri[i] = index[t[i]];
+    }
+    tris.push_back(tri);
+  }
+  TriangleMesh boundary;
+  PMP::polygon_soup_to_polygon_mesh(pts, tris, boundary);
+  auto sampling = [samples](const TriangleMesh& tm) {
+    return CGAL::parameters::number_of_points_per_area_unit(double(samples) / PMP::area(tm))
+      .random_seed(1);
+  };
+  return (std::max)(
+    PMP::approximate_Hausdorff_distance<CGAL::Parallel_if_available_tag>(boundary, surface, sampling(boundary)),
+    PMP::approximate_Hausdorff_distance<CGAL::Parallel_if_available_tag>(surface, boundary, sampling(surface)));
+}
+
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_MESH_QUALITY_H

@@ -1,0 +1,325 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The input check of the meccano method: is this the closed, manifold, connected, genus-zero,
+// non-degenerate, self-intersection-free surface of a solid? Every refusal has its own code and the
+// figures behind it; nothing is built from a refused input.
+
+#ifndef CGAL_MECCANO_3_SURFACE_DIAGNOSIS_H
+#define CGAL_MECCANO_3_SURFACE_DIAGNOSIS_H
+
+#include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/tags.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Meccano_3 {
+
+/// \ingroup PkgMeccano3Ref
+/// The verdict on an input surface and the figures behind it.
+struct Surface_diagnosis
+{
+  Error_code status = Error_code::SUCCESS;
+  std::string message;            ///< the verdict in words, with the figures
+  std::vector<std::string> notes; ///< what was repaired without refusing the input
+
+  std::size_t input_points = 0, input_polygons = 0;
+  std::size_t merged_points = 0;         ///< exact duplicates merged (STL files repeat every vertex)
+  std::size_t isolated_points = 0;       ///< points used by no face, dropped
+  std::size_t triangulated_polygons = 0; ///< polygons with more than 3 vertices, split into triangles
+  std::size_t reoriented_polygons = 0;   ///< faces flipped to agree with their neighbours
+  bool reversed_inward_orientation = false; ///< the whole surface faced inward and was reversed
+
+  std::size_t vertices = 0, edges = 0, faces = 0; ///< of the triangulated surface
+  std::size_t border_edges = 0, border_cycles = 0;
+  std::size_t non_manifold_edges = 0;    ///< edges with more than two faces
+  std::size_t non_manifold_vertices = 0; ///< vertices whose faces form more than one fan
+  bool orientable = true;
+  std::size_t components = 0;
+  int genus = -1;                        ///< sum over the components; -1 when not computed
+  std::size_t degenerate_faces = 0;      ///< zero area, or fewer than three distinct vertices
+  std::size_t self_intersecting_pairs = 0;
+  bool self_intersections_checked = false;
+
+  bool accepted() const { return status == Error_code::SUCCESS; }
+};
+
+namespace internal {
+
+inline void describe_diagnosis(Surface_diagnosis& d)
+{
+  std::ostringstream problems;
+  auto add = [&](const std::string& s) {
+    if(problems.tellp() > 0) problems << "; ";
+    problems << s;
+  };
+  auto plural = [](std::size_t n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  Error_code first = Error_code::SUCCESS;
+  auto refuse = [&](Error_code c, const std::string& s) {
+    if(first == Error_code::SUCCESS) first = c;
+    add(s);
+  };
+
+  if(d.non_manifold_edges > 0 || d.non_manifold_vertices > 0) {
+    std::string what;
+    if(d.non_manifold_edges > 0)
+      what = plural(d.non_manifold_edges, "edge", "edges") + " shared by more than two faces";
+    if(d.non_manifold_vertices > 0)
+      what += (what.empty() ? "" : ", ") + plural(d.non_manifold_vertices, "vertex", "vertices") +
+              " whose faces form several fans";
+    refuse(Error_code::NON_MANIFOLD, "not manifold: " + what);
+  }
+  else if(!d.orientable)
+    refuse(Error_code::NON_MANIFOLD, "not orientable: the faces cannot be oriented consistently");
+  if(d.border_edges > 0)
+    refuse(Error_code::NOT_CLOSED, "not closed: " + plural(d.border_edges, "border edge", "border edges") +
+                                     (d.border_cycles > 0
+                                        ? " around " + plural(d.border_cycles, "hole", "holes")
+                                        : std::string()));
+  if(d.components > 1)
+    refuse(Error_code::SEVERAL_COMPONENTS,
+           std::to_string(d.components) + " connected components (one is needed)");
+  if(d.genus > 0)
+    refuse(Error_code::NONZERO_GENUS,
+           "genus " + std::to_string(d.genus) + " (a single-cube meccano needs genus 0)");
+  if(d.degenerate_faces > 0)
+    refuse(Error_code::DEGENERATE_FACES, plural(d.degenerate_faces, "face", "faces") + " of zero area");
+  if(d.self_intersecting_pairs > 0)
+    refuse(Error_code::SELF_INTERSECTING,
+           "self-intersecting: " + plural(d.self_intersecting_pairs, "pair", "pairs") +
+             " of intersecting faces");
+
+  d.status = first;
+  std::ostringstream msg;
+  if(first == Error_code::SUCCESS) {
+    msg << "accepted: closed manifold surface, one component, genus 0, " << d.vertices
+        << " vertices, " << d.faces << " triangles, no degenerate face, no self-intersection";
+  } else {
+    msg << "refused (" << error_name(first) << "): " << problems.str();
+  }
+  d.message = msg.str();
+}
+
+// Removes repeated consecutive vertices; returns false when fewer than three distinct ones remain
+// or when a vertex repeats further apart (a pinched polygon).
+template <class Polygon>
+bool simplify_polygon(Polygon& polygon)
+{
+  Polygon kept;
+  for(std::size_t i = 0; i < polygon.size(); ++i)
+    if(polygon[i] != polygon[(i + 1) % polygon.size()]) kept.push_back(polygon[i]);
+  polygon.swap(kept);
+  Polygon sorted = polygon;
+  std::sort(sorted.begin(), sorted.end());
+  return polygon.size() >= 3 && std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
+inline void set_topology(const Polygon_soup_topology& t, Surface_diagnosis& d)
+{
+  d.edges = t.edges;
+  d.border_edges = t.border_edges;
+  d.non_manifold_edges = t.non_manifold_edges;
+  d.non_manifold_vertices = t.non_manifold_vertices;
+  d.components = t.components;
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Ref
+/// Diagnoses a polygon soup and, when it is accepted, fills `out` with the triangulated surface,
+/// oriented outward. Exact duplicate points are merged and unused points dropped; polygons with more
+/// than three vertices are triangulated; an inward or inconsistent orientation is fixed. Each of these
+/// repairs is said in `notes`. When the input is refused `out` is left empty.
+template <class Point, class Polygon, class TriangleMesh>
+Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<Polygon> polygons,
+                                        TriangleMesh& out)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Surface_diagnosis d;
+  clear(out);
+  d.input_points = points.size();
+  d.input_polygons = polygons.size();
+  if(points.empty() || polygons.empty()) {
+    d.status = Error_code::EMPTY_INPUT;
+    d.message = "refused (empty_input): " + std::to_string(points.size()) + " points and " +
+                std::to_string(polygons.size()) + " faces";
+    return d;
+  }
+  for(const Point& p : points)
+    if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
+       !std::isfinite(CGAL::to_double(p.z()))) {
+      d.status = Error_code::UNREADABLE_INPUT;
+      d.message = "refused (unreadable_input): a point has a coordinate that is not a finite number";
+      return d;
+    }
+
+  std::vector<Polygon> kept;
+  kept.reserve(polygons.size());
+  for(Polygon& polygon : polygons) {
+    if(internal::simplify_polygon(polygon)) kept.push_back(std::move(polygon));
+    else ++d.degenerate_faces;
+  }
+  polygons.swap(kept);
+  d.isolated_points = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
+  if(d.isolated_points > 0)
+    d.notes.push_back("dropped " + std::to_string(d.isolated_points) + " points used by no face");
+  if(polygons.empty()) {
+    d.status = Error_code::EMPTY_INPUT;
+    d.message = "refused (empty_input): no face with three distinct vertices";
+    return d;
+  }
+
+  internal::set_topology(internal::polygon_soup_topology(points.size(), polygons), d);
+  // Coincident points are merged only where that stitches borders (STL repeats every vertex) without
+  // pinching the surface: two distinct vertices at one place on a closed surface are a
+  // self-intersection, which the geometric check reports as such.
+  if(d.border_edges > 0) {
+    std::vector<Point> merged_points = points;
+    std::vector<Polygon> merged_polygons = polygons;
+    const std::size_t merged = PMP::merge_duplicate_points_in_polygon_soup(merged_points, merged_polygons);
+    Surface_diagnosis m = d;
+    if(merged > 0)
+      internal::set_topology(internal::polygon_soup_topology(merged_points.size(), merged_polygons), m);
+    const bool pure_soup = d.border_edges == d.edges;
+    if(merged > 0 && m.border_edges < d.border_edges &&
+       (pure_soup || m.non_manifold_edges + m.non_manifold_vertices <=
+                       d.non_manifold_edges + d.non_manifold_vertices)) {
+      d = m;
+      d.merged_points = merged;
+      d.notes.push_back("merged " + std::to_string(merged) + " duplicate points");
+      points.swap(merged_points);
+      polygons.swap(merged_polygons);
+    }
+  }
+  d.vertices = points.size();
+  if(d.non_manifold_edges > 0 || d.non_manifold_vertices > 0) {
+    internal::describe_diagnosis(d);
+    return d;
+  }
+
+  const std::vector<Polygon> as_read = polygons;
+  d.orientable = PMP::orient_polygon_soup(points, polygons);
+  if(!d.orientable) {
+    internal::describe_diagnosis(d);
+    return d;
+  }
+  for(std::size_t i = 0; i < polygons.size(); ++i)
+    if(polygons[i] != as_read[i]) ++d.reoriented_polygons;
+  if(d.reoriented_polygons > 0)
+    d.notes.push_back("flipped " + std::to_string(d.reoriented_polygons) +
+                      " faces to agree with their neighbours");
+  for(const Polygon& polygon : polygons)
+    if(polygon.size() > 3) ++d.triangulated_polygons;
+
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
+  if(d.triangulated_polygons > 0) {
+    PMP::triangulate_faces(out);
+    d.notes.push_back("triangulated " + std::to_string(d.triangulated_polygons) + " polygons");
+  }
+
+  d.vertices = num_vertices(out);
+  d.edges = num_edges(out);
+  d.faces = num_faces(out);
+  d.border_edges = 0;
+  for(auto h : halfedges(out))
+    if(is_border(h, out)) ++d.border_edges;
+  std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor> cycles;
+  PMP::extract_boundary_cycles(out, std::back_inserter(cycles));
+  d.border_cycles = cycles.size();
+  // Euler: the sum over components of (2 - 2g - b) is V - E + F.
+  const long long chi = static_cast<long long>(d.vertices) - static_cast<long long>(d.edges) +
+                        static_cast<long long>(d.faces);
+  d.genus = static_cast<int>((2 * static_cast<long long>(d.components) - chi -
+                              static_cast<long long>(d.border_cycles)) / 2);
+
+  for(auto f : faces(out))
+    if(PMP::is_degenerate_triangle_face(f, out)) ++d.degenerate_faces;
+
+  // CGAL reports each degenerate face as a pair (f, f): those are counted above, not here.
+  std::vector<std::pair<typename boost::graph_traits<TriangleMesh>::face_descriptor,
+                        typename boost::graph_traits<TriangleMesh>::face_descriptor>> pairs;
+  PMP::self_intersections<CGAL::Parallel_if_available_tag>(faces(out), out, std::back_inserter(pairs));
+  d.self_intersecting_pairs = static_cast<std::size_t>(
+    std::count_if(pairs.begin(), pairs.end(), [](const auto& p) { return p.first != p.second; }));
+  d.self_intersections_checked = true;
+
+  internal::describe_diagnosis(d);
+  if(d.accepted()) {
+    if(!PMP::is_outward_oriented(out)) {
+      PMP::reverse_face_orientations(out);
+      d.reversed_inward_orientation = true;
+      d.notes.push_back("the surface faced inward: reversed to face outward");
+    }
+  } else {
+    clear(out);
+  }
+  return d;
+}
+
+/// \ingroup PkgMeccano3Ref
+/// Reads any file that `CGAL::IO::read_polygon_soup()` reads (OFF, OBJ, STL, PLY, ...) and
+/// diagnoses it as `diagnose_polygon_soup()` does.
+template <class TriangleMesh>
+Surface_diagnosis diagnose_surface_file(const std::string& path, TriangleMesh& out)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  clear(out);
+  Surface_diagnosis d;
+  if(!std::ifstream(path)) {
+    d.status = Error_code::UNREADABLE_INPUT;
+    d.message = "refused (unreadable_input): cannot open '" + path + "'";
+    return d;
+  }
+  if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false))) {
+    d.status = Error_code::UNREADABLE_INPUT;
+    d.message = "refused (unreadable_input): '" + path +
+                "' is not a surface file CGAL reads (OFF, OBJ, STL, PLY, VTP, GOCAD, 3MF)";
+    return d;
+  }
+  return diagnose_polygon_soup(std::move(points), std::move(polygons), out);
+}
+
+/// \ingroup PkgMeccano3Ref
+/// Diagnoses a surface the caller already holds in any face graph; `out` receives the accepted,
+/// triangulated, outward-oriented copy.
+template <class FaceGraph, class TriangleMesh>
+Surface_diagnosis diagnose_surface(const FaceGraph& surface, TriangleMesh& out)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::const_type>::value_type;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  CGAL::Polygon_mesh_processing::polygon_mesh_to_polygon_soup(surface, points, polygons);
+  return diagnose_polygon_soup(std::move(points), std::move(polygons), out);
+}
+
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_SURFACE_DIAGNOSIS_H

@@ -1,0 +1,96 @@
+# Tests of Meccano_3: one program per stage (GoogleTest), plus runs of the command-line program.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(meccano_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Meccano_3 GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_definitions(${name} PRIVATE MECCANO_DATA_DIR="${MECCANO_DATA_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${name}")
+endfunction()
+
+meccano_add_test(test_surface_diagnosis)
+meccano_add_test(test_mesh_quality)
+
+# Runs a program and checks its exit status, its output, and which files it wrote.
+set(MECCANO_EXPECT_RUN "${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake")
+set(MECCANO_CLI $<TARGET_FILE:meccano_mesh_3>)
+
+# meccano_mesh_3 --check on CGAL's real inputs: the verdict and the exit status.
+function(meccano_check_case file status regex)
+  add_test(NAME cli_check_${file}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
+                   "-DARGS=${MECCANO_DATA_DIR}/${file};--check"
+                   -DEXPECTED_STATUS=${status} "-DEXPECTED_REGEX=${regex}"
+                   -P ${MECCANO_EXPECT_RUN})
+  set_tests_properties(cli_check_${file} PROPERTIES LABELS cli)
+endfunction()
+meccano_check_case(knot1.off 4 "nonzero_genus.*genus 1")
+meccano_check_case(elephant.off 4 "nonzero_genus.*genus 3")
+meccano_check_case(mushroom.off 4 "not_closed.*64 border edges")
+meccano_check_case(lion.off 4 "not_closed.*205 border edges")
+meccano_check_case(bones.off 4 "several_components.*26 connected components.*self-intersecting")
+meccano_check_case(cow.off 4 "self_intersecting.*pairs of intersecting faces")
+meccano_check_case(camel.off 4 "self_intersecting.*pairs of intersecting faces")
+meccano_check_case(diplodocus.off 4 "self_intersecting")
+meccano_check_case(elephant-with-holes.off 4 "not_closed")
+meccano_check_case(pig.stl 4 "non_manifold.*vertices whose faces form several fans")
+meccano_check_case(degtri_sliding.off 4 "not_closed.*faces of zero area")
+meccano_check_case(b9.ply 3 "empty_input")
+meccano_check_case(cube_quad.off 0 "triangulated 6 polygons.*accepted")
+meccano_check_case(tetrahedron.off 0 "faced inward: reversed.*accepted")
+
+# Every closed genus-zero mesh of CGAL's data set is accepted.
+set(MECCANO_GENUS_ZERO_MODELS
+  armadillo.off beam.off bear.off bear_bis.off blob-closed.off blobby-shuffled.off blobby.off
+  bunny00.off cactus.off cheese-box.off corner.off corner_poly.off corner_with_sharp_edge.off
+  cross.off cross_quad.off cube-meshed.off cube-shuffled.off cube.off cube4-shuffled.off
+  cube_poly.off cube_quad.off dino.off dragknob.off ellipe0.003.off ellipsoid.off fandisk-box.off
+  fandisk.off fandisk_large.off geosphere.off hand.off handle.off hedra.off homer.off
+  horizons-domain.off icosahedron.off itemb.off larger_sphere.off oblong-shuffled.off oblong.off
+  octahedron.off part.off prim.off pyramid.off quint_tris.off reference_tetrahedron.off
+  retinal.off small_cube.off sphere.off sphere966.off spool.off star.off tet-shuffled.off
+  tetrahedron.off translated-cube.off triceratops.off tripod.off u.off colored_tetra.ply
+  sphere.ply sphere.stl
+  CACHE INTERNAL "CGAL's closed genus-zero surfaces")
+foreach(model IN LISTS MECCANO_GENUS_ZERO_MODELS)
+  add_test(NAME cli_accepts_${model}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=${MECCANO_DATA_DIR}/${model};--check"
+                   -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=accepted: closed manifold surface"
+                   -P ${MECCANO_EXPECT_RUN})
+  set_tests_properties(cli_accepts_${model} PROPERTIES LABELS cli)
+endforeach()
+
+# A refused input writes nothing, whatever outputs were asked for.
+add_test(NAME cli_refused_input_writes_nothing
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
+                 "-DARGS=${MECCANO_DATA_DIR}/knot1.off;-o;knot1.mesh;--vtu;knot1.vtu;--stats;knot1.json;--parametrization;knot1_cube.mesh"
+                 -DEXPECTED_STATUS=4 "-DEXPECTED_REGEX=nonzero_genus"
+                 "-DABSENT_FILES=knot1.mesh;knot1.vtu;knot1.json;knot1_cube.mesh"
+                 -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/cli_refused
+                 -P ${MECCANO_EXPECT_RUN})
+add_test(NAME cli_unreadable_input
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=/nonexistent.off;-o;out.mesh"
+                 -DEXPECTED_STATUS=3 "-DEXPECTED_REGEX=unreadable_input" "-DABSENT_FILES=out.mesh"
+                 -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/cli_unreadable
+                 -P ${MECCANO_EXPECT_RUN})
+add_test(NAME cli_usage_error
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--tolerance;-1;x.off"
+                 -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=usage|tolerance" -P ${MECCANO_EXPECT_RUN})
+set_tests_properties(cli_refused_input_writes_nothing cli_unreadable_input cli_usage_error PROPERTIES LABELS cli)
+
+# The quality toolkit against an independent numpy computation, on TetGen's mesh of the armadillo.
+find_program(MECCANO_TETGEN tetgen)
+find_program(MECCANO_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(MECCANO_TETGEN AND MECCANO_PYTHON3)
+  add_test(NAME quality_matches_numpy_on_tetgen_armadillo
+           COMMAND ${CMAKE_COMMAND} -DTETGEN=${MECCANO_TETGEN} -DMEASURE=$<TARGET_FILE:measure_mesh>
+                   -DPYTHON=${MECCANO_PYTHON3} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/independent_quality.py
+                   -DINPUT=${MECCANO_DATA_DIR}/armadillo.off -DFLAGS=-pYQ
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tetgen_armadillo
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/quality_against_numpy.cmake)
+  set_tests_properties(quality_matches_numpy_on_tetgen_armadillo PROPERTIES LABELS quality)
+else()
+  message(FATAL_ERROR "tetgen and python3 (with numpy) are needed by the tests")
+endif()

@@ -1,0 +1,154 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Closed (and a few deliberately broken) surfaces generated for the tests, as polygon soups.
+
+#ifndef MECCANO_3_TEST_GENERATED_SHAPES_H
+#define MECCANO_3_TEST_GENERATED_SHAPES_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace meccano_test {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+
+struct Soup
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+};
+
+// Unit sphere: an icosahedron subdivided `levels` times (20 * 4^levels triangles), outward.
+inline Soup icosphere(int levels)
+{
+  const double t = (1. + std::sqrt(5.)) / 2.;
+  std::vector<std::array<double, 3>> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                          {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                          {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<std::size_t, 3>> f = {
+    {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+    {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+    {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  auto normalize = [](std::array<double, 3> p) {
+    const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    return std::array<double, 3>{p[0] / n, p[1] / n, p[2] / n};
+  };
+  for(auto& p : v) p = normalize(p);
+  for(int l = 0; l < levels; ++l) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid;
+    auto midpoint = [&](std::size_t a, std::size_t b) {
+      auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if(it != mid.end()) return it->second;
+      v.push_back(normalize({(v[a][0] + v[b][0]) / 2, (v[a][1] + v[b][1]) / 2, (v[a][2] + v[b][2]) / 2}));
+      mid[key] = v.size() - 1;
+      return v.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3>> g;
+    for(const auto& tri : f) {
+      const std::size_t a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
+      g.push_back({tri[0], a, c});
+      g.push_back({tri[1], b, a});
+      g.push_back({tri[2], c, b});
+      g.push_back({a, b, c});
+    }
+    f.swap(g);
+  }
+  Soup s;
+  for(const auto& p : v) s.points.emplace_back(p[0], p[1], p[2]);
+  for(const auto& tri : f) s.polygons.push_back({tri[0], tri[1], tri[2]});
+  return s;
+}
+
+// Moves every point radially (or anyhow) by `map`; keeps the connectivity.
+inline Soup transformed(Soup s, const std::function<Point(const Point&)>& map)
+{
+  for(Point& p : s.points) p = map(p);
+  return s;
+}
+
+inline Soup ellipsoid(int levels, double a, double b, double c)
+{
+  return transformed(icosphere(levels), [=](const Point& p) { return Point(a * p.x(), b * p.y(), c * p.z()); });
+}
+
+// A star-shaped blob: the sphere with its radius modulated by a few low-frequency bumps.
+inline Soup star_blob(int levels)
+{
+  return transformed(icosphere(levels), [](const Point& p) {
+    const double r = 1. + 0.35 * std::sin(3 * p.x()) * std::cos(2 * p.y()) + 0.25 * p.z() * p.z() * p.x();
+    return Point(r * p.x(), r * p.y(), r * p.z());
+  });
+}
+
+// Torus of radii R > r, n x m quads split in triangles, outward.
+inline Soup torus(double R, double r, std::size_t n, std::size_t m)
+{
+  Soup s;
+  const double pi = 3.14159265358979323846;
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = 0; j < m; ++j) {
+      const double u = 2 * pi * double(i) / double(n), w = 2 * pi * double(j) / double(m);
+      s.points.emplace_back((R + r * std::cos(w)) * std::cos(u), (R + r * std::cos(w)) * std::sin(u), r * std::sin(w));
+    }
+  auto id = [&](std::size_t i, std::size_t j) { return (i % n) * m + (j % m); };
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = 0; j < m; ++j) {
+      s.polygons.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      s.polygons.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return s;
+}
+
+// The boundary of [0,1]^3 with every face split into n x n quads and triangulated, outward;
+// `open_top` leaves out the face z = 1 (a box without lid).
+inline Soup box(std::size_t n, bool open_top = false)
+{
+  Soup s;
+  std::map<std::array<long, 3>, std::size_t> index;
+  auto vertex = [&](long x, long y, long z) {
+    const std::array<long, 3> key{x, y, z};
+    auto it = index.find(key);
+    if(it != index.end()) return it->second;
+    s.points.emplace_back(double(x) / double(n), double(y) / double(n), double(z) / double(n));
+    index[key] = s.points.size() - 1;
+    return s.points.size() - 1;
+  };
+  const long N = static_cast<long>(n);
+  for(int axis = 0; axis < 3; ++axis)
+    for(int side = 0; side < 2; ++side) {
+      if(open_top && axis == 2 && side == 1) continue;
+      for(long i = 0; i < N; ++i)
+        for(long j = 0; j < N; ++j) {
+          auto at = [&](long a, long b) {
+            std::array<long, 3> c;
+            c[axis] = side * N;
+            c[(axis + 1) % 3] = a;
+            c[(axis + 2) % 3] = b;
+            return vertex(c[0], c[1], c[2]);
+          };
+          const std::size_t p00 = at(i, j), p10 = at(i + 1, j), p11 = at(i + 1, j + 1), p01 = at(i, j + 1);
+          // (axis+1, axis+2, axis) is right-handed: counter-clockwise seen from +axis.
+          if(side == 1) {
+            s.polygons.push_back({p00, p10, p11});
+            s.polygons.push_back({p00, p11, p01});
+          } else {
+            s.polygons.push_back({p00, p11, p10});
+            s.polygons.push_back({p00, p01, p11});
+          }
+        }
+    }
+  return s;
+}
+
+} // namespace meccano_test
+
+#endif
