@@ -12,6 +12,7 @@ endfunction()
 
 meccano_add_test(test_surface_diagnosis)
 meccano_add_test(test_mesh_quality)
+meccano_add_test(test_nested_tetrahedral_mesh)
 
 # Runs a program and checks its exit status, its output, and which files it wrote.
 set(MECCANO_EXPECT_RUN "${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake")

@@ -1,0 +1,430 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The nested tetrahedral mesh of the meccano: the Kuhn subdivision of a box in six tetrahedra,
+// refined by Kossaczky's conforming recursive bisection (ALBERTA's rules) and coarsened by its exact
+// inverse. The whole refinement tree is kept in flat arrays with 32-bit indices, so that the sequence
+// of meshes stays nested and the mesh can be refined again later.
+
+#ifndef CGAL_MECCANO_3_NESTED_TETRAHEDRAL_MESH_H
+#define CGAL_MECCANO_3_NESTED_TETRAHEDRAL_MESH_H
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Meccano_3 {
+
+/// \ingroup PkgMeccano3Ref
+/// A conforming tetrahedral mesh of the box [0,a]x[0,b]x[0,c] obtained from the six Kuhn tetrahedra by
+/// Kossaczky bisection, with its refinement tree.
+///
+/// Every element (leaf or not) has a local vertex order (v0, v1, v2, v3) whose refinement edge is v0v1,
+/// a type t in {0,1,2} (t = level mod 3 here), a level and a mark. Bisecting an element inserts the
+/// midpoint m of v0v1 and creates the children (v0, v2, v3, m) and (v1, v3, v2, m) for t = 0,
+/// (v1, v2, v3, m) for t = 1, 2, both of type t+1 mod 3. An element is always bisected together with
+/// every element around its refinement edge, those being first refined recursively until they share
+/// that refinement edge, so the mesh never has a hanging vertex. From the Kuhn cube this produces at
+/// most three similarity classes of tetrahedra, whatever the sequence of local refinements.
+///
+/// Storage is one array of elements (44 bytes each: vertices, neighbours, parent, first child, type,
+/// level, mark, flags; the two children of an element are consecutive) and one array of points.
+/// A mesh with L leaves holds about 2L elements and L/5 vertices, that is about 95 bytes per leaf.
+class Nested_tetrahedral_mesh
+{
+public:
+  using Index = std::uint32_t;
+  using Point = std::array<double, 3>;
+  static constexpr Index none = UINT32_MAX;
+
+  struct Element
+  {
+    std::array<Index, 4> vertices;  ///< local order; the refinement edge is vertices[0] vertices[1]
+    std::array<Index, 4> neighbors; ///< across the face opposite each vertex, `none` on the boundary (valid for leaves)
+    Index parent;                   ///< `none` for the six roots
+    Index first_child;              ///< `none` for a leaf; the second child is first_child + 1
+    std::uint8_t type;
+    std::uint8_t level;
+    std::int8_t mark;               ///< bisections wanted (> 0) or coarsenings wanted (< 0)
+    std::uint8_t flags;             ///< bit 0: (v0, v1, v2, v3) is negatively oriented; bit 1: free slot
+  };
+
+  /// The six Kuhn tetrahedra of the box [0,extent[0]] x [0,extent[1]] x [0,extent[2]], all of type 0,
+  /// around the main diagonal from the origin to the opposite corner.
+  explicit Nested_tetrahedral_mesh(const Point& extent = {1., 1., 1.}) : extent_(extent)
+  {
+    for(int i = 0; i < 8; ++i)
+      points_.push_back({(i & 1) ? extent[0] : 0., (i & 2) ? extent[1] : 0., (i & 4) ? extent[2] : 0.});
+    live_vertices_ = 8;
+    // For each permutation (i, j, k) of the axes: (0, e_i + e_j + e_k, e_i + e_j, e_i).
+    static const int permutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for(const auto& p : permutations) {
+      Element e{};
+      e.vertices = {0u, 7u, Index((1 << p[0]) | (1 << p[1])), Index(1 << p[0])};
+      e.neighbors = {none, none, none, none};
+      e.parent = e.first_child = none;
+      e.flags = orientation(e.vertices) < 0 ? negative_flag : 0;
+      elements_.push_back(e);
+    }
+    leaves_ = 6;
+    connect_roots();
+  }
+
+  /// \name Access
+  /// @{
+  const Point& extent() const { return extent_; }
+  std::size_t number_of_elements() const { return elements_.size() - 2 * free_pairs_.size(); }
+  std::size_t number_of_leaves() const { return leaves_; }
+  std::size_t number_of_vertices() const { return live_vertices_; }
+  /// One past the largest element index (indices of coarsened elements are free slots below it).
+  std::size_t element_index_end() const { return elements_.size(); }
+  /// One past the largest vertex index.
+  std::size_t vertex_index_end() const { return points_.size(); }
+  const Element& element(Index e) const { return elements_[e]; }
+  const Point& point(Index v) const { return points_[v]; }
+  bool is_free(Index e) const { return (elements_[e].flags & free_flag) != 0; }
+  bool is_leaf(Index e) const { return elements_[e].first_child == none && !is_free(e); }
+  bool is_vertex(Index v) const { return v < points_.size() && (vertex_free_.empty() || !vertex_free_[v]); }
+
+  /// The element's vertices in an order that is positively oriented.
+  std::array<Index, 4> positively_oriented(Index e) const
+  {
+    std::array<Index, 4> v = elements_[e].vertices;
+    if(elements_[e].flags & negative_flag) std::swap(v[2], v[3]);
+    return v;
+  }
+
+  /// Calls `f(e)` for every leaf, in increasing index order.
+  template <class Function>
+  void for_each_leaf(Function f) const
+  {
+    for(Index e = 0; e < elements_.size(); ++e)
+      if(is_leaf(e)) f(e);
+  }
+
+  /// The cube face id (1 = +X, 2 = -X, 3 = +Y, 4 = -Y, 5 = +Z, 6 = -Z) of face `f` (opposite local
+  /// vertex f) of leaf `e` when that face is on the boundary of the box, 0 otherwise.
+  int boundary_face_id(Index e, int f) const
+  {
+    if(elements_[e].neighbors[f] != none) return 0;
+    const auto& v = elements_[e].vertices;
+    const Index a = v[(f + 1) % 4], b = v[(f + 2) % 4], c = v[(f + 3) % 4];
+    for(int axis = 0; axis < 3; ++axis)
+      for(int side = 0; side < 2; ++side) {
+        const double x = side ? extent_[axis] : 0.;
+        if(points_[a][axis] == x && points_[b][axis] == x && points_[c][axis] == x) return 2 * axis + 2 - side;
+      }
+    return 0;
+  }
+  /// @}
+
+  /// \name Refinement
+  /// @{
+  /// Asks for `m` more bisections of leaf `e` (or `-m` coarsenings when `m` is negative).
+  void set_mark(Index e, int m) { elements_[e].mark = static_cast<std::int8_t>(std::clamp(m, -127, 127)); }
+
+  /// Bisects every leaf with a positive mark as many times as marked, with the elements conformity
+  /// needs. Children inherit their parent's mark minus one. Returns the number of elements bisected.
+  /// Throws std::length_error beyond 2^32 elements or level 255.
+  std::size_t refine_marked()
+  {
+    const std::size_t before = bisections_;
+    worklist_.clear();
+    for(Index e = 0; e < elements_.size(); ++e)
+      if(is_leaf(e) && elements_[e].mark > 0) worklist_.push_back(e);
+    // Process in increasing index order so that the result depends only on the marks.
+    std::reverse(worklist_.begin(), worklist_.end());
+    while(!worklist_.empty()) {
+      const Index e = worklist_.back();
+      worklist_.pop_back();
+      if(is_leaf(e) && elements_[e].mark > 0) bisect(e);
+    }
+    return bisections_ - before;
+  }
+
+  /// Bisects every leaf `levels` times.
+  void refine_uniformly(int levels = 1)
+  {
+    for(int l = 0; l < levels; ++l) {
+      reserve(elements_.size() + 2 * leaves_, points_.size() + leaves_ / 4);
+      for_each_leaf([&](Index e) { elements_[e].mark = 1; });
+      refine_marked();
+    }
+  }
+
+  /// Undoes bisections whose children are leaves marked negative, together with every bisection
+  /// made at the same time around the same edge (all of which must qualify, or none is undone); this
+  /// removes exactly the midpoint of that edge. Repeats while something changes. Returns the number
+  /// of elements restored as leaves.
+  std::size_t coarsen_marked()
+  {
+    std::size_t restored = 0;
+    for(bool changed = true; changed;) {
+      changed = false;
+      for(Index p = 0; p < elements_.size(); ++p) {
+        if(!coarsenable(p)) continue;
+        ring_.clear();
+        gather_ring(p, ring_);
+        if(!std::all_of(ring_.begin(), ring_.end(), [&](Index q) { return coarsenable(q); })) continue;
+        const Index m = elements_[elements_[p].first_child].vertices[3];
+        for(Index q : ring_) restore(q);
+        free_vertex(m);
+        restored += ring_.size();
+        changed = true;
+      }
+    }
+    return restored;
+  }
+
+  /// Reserves room for this many elements and vertices (to keep the peak memory at what is used).
+  void reserve(std::size_t elements, std::size_t vertices)
+  {
+    elements_.reserve(elements);
+    points_.reserve(vertices);
+  }
+
+  /// Bytes held by the mesh's arrays (their capacities).
+  std::size_t memory_bytes() const
+  {
+    return elements_.capacity() * sizeof(Element) + points_.capacity() * sizeof(Point) +
+           (free_pairs_.capacity() + free_vertices_.capacity() + worklist_.capacity() + ring_.capacity()) *
+             sizeof(Index) +
+           vertex_free_.capacity() / 8;
+  }
+  /// @}
+
+private:
+  static constexpr std::uint8_t negative_flag = 1, free_flag = 2;
+
+  double orientation(const std::array<Index, 4>& v) const
+  {
+    const Point &p = points_[v[0]], &q = points_[v[1]], &r = points_[v[2]], &s = points_[v[3]];
+    const double a[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    const double b[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    const double c[3] = {s[0] - p[0], s[1] - p[1], s[2] - p[2]};
+    return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+
+  // Face adjacency of the six roots, by matching their vertex triples.
+  void connect_roots()
+  {
+    for(Index e = 0; e < 6; ++e)
+      for(int f = 0; f < 4; ++f)
+        for(Index g = 0; g < 6; ++g) {
+          if(g == e) continue;
+          int shared = 0;
+          for(int k = 0; k < 4; ++k) {
+            if(k == f) continue;
+            if(std::find(elements_[g].vertices.begin(), elements_[g].vertices.end(), elements_[e].vertices[k]) !=
+               elements_[g].vertices.end())
+              ++shared;
+          }
+          if(shared == 3) elements_[e].neighbors[f] = g;
+        }
+  }
+
+  bool has_refinement_edge(Index e, Index a, Index b) const
+  {
+    const auto& v = elements_[e].vertices;
+    return (v[0] == a && v[1] == b) || (v[0] == b && v[1] == a);
+  }
+
+  // Appends to `ring` the elements around the refinement edge of `e` (e first), walking through the
+  // two faces that contain the edge. For a parent the walk uses the adjacency it had when it was
+  // bisected, which its neighbours keep: the other parents bisected with it.
+  void gather_ring(Index e, std::vector<Index>& ring) const
+  {
+    const Index a = elements_[e].vertices[0], b = elements_[e].vertices[1];
+    ring.push_back(e);
+    // Leave e through its face opposite v3, then turn around the edge until back at e or at the boundary.
+    auto walk = [&](int exit_face) {
+      Index prev = e, cur = elements_[e].neighbors[exit_face];
+      while(cur != none && cur != e) {
+        ring.push_back(cur);
+        const Element& c = elements_[cur];
+        int arrival = 0;
+        while(c.neighbors[arrival] != prev) ++arrival;
+        int exit = 0;
+        while(exit == arrival || c.vertices[exit] == a || c.vertices[exit] == b) ++exit;
+        prev = cur;
+        cur = c.neighbors[exit];
+      }
+      return cur == e;
+    };
+    if(!walk(3)) walk(2); // an open ring (a boundary edge): the rest lies the other way round
+  }
+
+  Index new_vertex(const Point& p)
+  {
+    ++live_vertices_;
+    if(!free_vertices_.empty()) {
+      const Index v = free_vertices_.back();
+      free_vertices_.pop_back();
+      points_[v] = p;
+      vertex_free_[v] = false;
+      return v;
+    }
+    if(points_.size() >= none) throw std::length_error("Nested_tetrahedral_mesh: too many vertices");
+    points_.push_back(p);
+    if(!vertex_free_.empty()) vertex_free_.push_back(false);
+    return static_cast<Index>(points_.size() - 1);
+  }
+
+  void free_vertex(Index v)
+  {
+    if(vertex_free_.empty()) vertex_free_.assign(points_.size(), false);
+    vertex_free_[v] = true;
+    free_vertices_.push_back(v);
+    --live_vertices_;
+  }
+
+  Index new_pair()
+  {
+    if(!free_pairs_.empty()) {
+      const Index c = free_pairs_.back();
+      free_pairs_.pop_back();
+      return c;
+    }
+    if(elements_.size() + 2 >= none) throw std::length_error("Nested_tetrahedral_mesh: too many elements");
+    elements_.emplace_back();
+    elements_.emplace_back();
+    return static_cast<Index>(elements_.size() - 2);
+  }
+
+  void replace_neighbor(Index e, Index from, Index to)
+  {
+    if(e == none) return;
+    for(Index& n : elements_[e].neighbors)
+      if(n == from) {
+        n = to;
+        return;
+      }
+  }
+
+  // Bisects leaf e and the elements around its refinement edge, refining those first as needed.
+  void bisect(Index e)
+  {
+    const std::size_t start = ring_.size();
+    for(;;) {
+      ring_.resize(start);
+      gather_ring(e, ring_);
+      const Index a = elements_[e].vertices[0], b = elements_[e].vertices[1];
+      Index incompatible = none;
+      for(std::size_t i = start; i < ring_.size() && incompatible == none; ++i)
+        if(!has_refinement_edge(ring_[i], a, b)) incompatible = ring_[i];
+      if(incompatible == none) break;
+      bisect(incompatible); // then look again around the edge: it now meets one of the children
+    }
+    bisect_ring(start);
+    ring_.resize(start);
+  }
+
+  // Bisects ring_[start..] (leaves sharing their refinement edge) around one new midpoint.
+  void bisect_ring(std::size_t start)
+  {
+    const Element& first = elements_[ring_[start]];
+    const Point &pa = points_[first.vertices[0]], &pb = points_[first.vertices[1]];
+    const Index m = new_vertex({(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2});
+    for(std::size_t i = start; i < ring_.size(); ++i) {
+      const Index x = ring_[i];
+      const Index c = new_pair(); // may reallocate: take references afterwards
+      Element& p = elements_[x];
+      if(p.level == 255) throw std::length_error("Nested_tetrahedral_mesh: level 255 reached");
+      p.first_child = c;
+      const auto& v = p.vertices;
+      Element& c0 = elements_[c];
+      Element& c1 = elements_[c + 1];
+      const std::uint8_t type = static_cast<std::uint8_t>((p.type + 1) % 3);
+      const std::int8_t mark = static_cast<std::int8_t>(p.mark > 0 ? p.mark - 1 : 0);
+      c0.vertices = {v[0], v[2], v[3], m};
+      c1.vertices = p.type == 0 ? std::array<Index, 4>{v[1], v[3], v[2], m} : std::array<Index, 4>{v[1], v[2], v[3], m};
+      c0.flags = p.flags & negative_flag;
+      c1.flags = p.type == 0 ? c0.flags : static_cast<std::uint8_t>(c0.flags ^ negative_flag);
+      for(Element* ch : {&c0, &c1}) {
+        ch->parent = x;
+        ch->first_child = none;
+        ch->type = type;
+        ch->level = static_cast<std::uint8_t>(p.level + 1);
+        ch->mark = mark;
+      }
+      p.mark = 0;
+      if(mark > 0) {
+        worklist_.push_back(c + 1);
+        worklist_.push_back(c);
+      }
+    }
+    for(std::size_t i = start; i < ring_.size(); ++i) link_children(ring_[i]);
+    leaves_ += ring_.size() - start;
+    bisections_ += ring_.size() - start;
+  }
+
+  // Neighbours of the two children of x, whose ring neighbours already have children.
+  void link_children(Index x)
+  {
+    const Element& p = elements_[x];
+    const Index c0 = p.first_child, c1 = c0 + 1;
+    Element& k0 = elements_[c0];
+    Element& k1 = elements_[c1];
+    k0.neighbors[0] = c1;
+    k1.neighbors[0] = c0;
+    // The faces opposite m are the parent's faces opposite v1 (child 0) and v0 (child 1).
+    k0.neighbors[3] = p.neighbors[1];
+    replace_neighbor(p.neighbors[1], x, c0);
+    k1.neighbors[3] = p.neighbors[0];
+    replace_neighbor(p.neighbors[0], x, c1);
+    // Halves of the parent's faces opposite v2 and v3, shared with the children of the ring neighbours.
+    for(int f = 2; f <= 3; ++f) {
+      const Index y = p.neighbors[f];
+      const int face0 = f == 2 ? 1 : 2;                                // child 0 = (v0, v2, v3, m)
+      const int face1 = p.type == 0 ? (f == 2 ? 2 : 1) : (f == 2 ? 1 : 2); // child 1 = (v1, v3, v2, m) or (v1, v2, v3, m)
+      if(y == none) {
+        k0.neighbors[face0] = k1.neighbors[face1] = none;
+        continue;
+      }
+      const Element& q = elements_[y];
+      const bool same = q.vertices[0] == p.vertices[0];
+      k0.neighbors[face0] = same ? q.first_child : q.first_child + 1;
+      k1.neighbors[face1] = same ? q.first_child + 1 : q.first_child;
+    }
+  }
+
+  bool coarsenable(Index p) const
+  {
+    const Element& e = elements_[p];
+    if(e.first_child == none || (e.flags & free_flag)) return false;
+    const Element& c0 = elements_[e.first_child];
+    const Element& c1 = elements_[e.first_child + 1];
+    return c0.first_child == none && c1.first_child == none && c0.mark < 0 && c1.mark < 0;
+  }
+
+  void restore(Index x)
+  {
+    Element& p = elements_[x];
+    const Index c0 = p.first_child, c1 = c0 + 1;
+    p.neighbors[1] = elements_[c0].neighbors[3];
+    p.neighbors[0] = elements_[c1].neighbors[3];
+    replace_neighbor(p.neighbors[1], c0, x);
+    replace_neighbor(p.neighbors[0], c1, x);
+    p.mark = static_cast<std::int8_t>(std::max(elements_[c0].mark, elements_[c1].mark) + 1);
+    p.first_child = none;
+    elements_[c0].flags = elements_[c1].flags = free_flag;
+    free_pairs_.push_back(c0);
+    --leaves_;
+  }
+
+  std::vector<Element> elements_;
+  std::vector<Point> points_;
+  std::vector<Index> free_pairs_, free_vertices_;
+  std::vector<bool> vertex_free_; // empty until the first coarsening
+  std::vector<Index> worklist_, ring_;
+  std::size_t leaves_ = 0, live_vertices_ = 0, bisections_ = 0;
+  Point extent_;
+};
+
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_NESTED_TETRAHEDRAL_MESH_H

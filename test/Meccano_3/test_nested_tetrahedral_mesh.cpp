@@ -1,0 +1,267 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Kossaczky bisection of the Kuhn cube: conformity, volume, similarity classes, nestedness, coarsening.
+
+#include <CGAL/Meccano_3/Nested_tetrahedral_mesh.h>
+#include <CGAL/Meccano_3/mesh_quality.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+#include <set>
+
+namespace {
+
+using Mesh = CGAL::Meccano_3::Nested_tetrahedral_mesh;
+using Index = Mesh::Index;
+
+double signed_volume6(const Mesh& m, const std::array<Index, 4>& v)
+{
+  const auto &p = m.point(v[0]), &q = m.point(v[1]), &r = m.point(v[2]), &s = m.point(v[3]);
+  const double a[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+  const double b[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+  const double c[3] = {s[0] - p[0], s[1] - p[1], s[2] - p[2]};
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+// Checks that the leaves form a conforming mesh of the box: matching neighbours, every face of one
+// leaf on the box boundary, no vertex in the middle of a leaf edge, positive orientation, exact volume.
+void expect_conforming(const Mesh& m)
+{
+  struct Face_use { std::array<Index, 3> key; Index element; int face; };
+  std::vector<Face_use> faces;
+  std::vector<std::array<double, 3>> vertex_points;
+  for(Index v = 0; v < m.vertex_index_end(); ++v)
+    if(m.is_vertex(v)) vertex_points.push_back(m.point(v));
+  std::sort(vertex_points.begin(), vertex_points.end());
+  std::vector<char> used(m.vertex_index_end(), 0);
+  double volume6 = 0;
+  std::size_t leaves = 0, hanging = 0, misoriented = 0, wrong_type = 0;
+  m.for_each_leaf([&](Index e) {
+    ++leaves;
+    const auto& el = m.element(e);
+    wrong_type += el.type != el.level % 3;
+    const double det = signed_volume6(m, m.positively_oriented(e));
+    misoriented += !(det > 0);
+    volume6 += det;
+    for(int f = 0; f < 4; ++f) {
+      std::array<Index, 3> key{el.vertices[(f + 1) % 4], el.vertices[(f + 2) % 4], el.vertices[(f + 3) % 4]};
+      std::sort(key.begin(), key.end());
+      faces.push_back({key, e, f});
+    }
+    for(int i = 0; i < 4; ++i) {
+      used[el.vertices[i]] = 1;
+      for(int j = i + 1; j < 4; ++j) {
+        const auto &a = m.point(el.vertices[i]), &b = m.point(el.vertices[j]);
+        const std::array<double, 3> mid{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
+        hanging += std::binary_search(vertex_points.begin(), vertex_points.end(), mid);
+      }
+    }
+  });
+  EXPECT_EQ(wrong_type, 0u);
+  EXPECT_EQ(misoriented, 0u);
+  EXPECT_EQ(hanging, 0u) << "vertices in the middle of leaf edges";
+  EXPECT_EQ(leaves, m.number_of_leaves());
+  EXPECT_EQ(std::size_t(std::count(used.begin(), used.end(), 1)), m.number_of_vertices());
+  const auto& x = m.extent();
+  EXPECT_EQ(volume6, 6. * x[0] * x[1] * x[2]);
+  std::sort(faces.begin(), faces.end(), [](const Face_use& a, const Face_use& b) { return a.key < b.key; });
+  std::size_t overshared = 0, bad_boundary = 0, bad_neighbours = 0;
+  for(std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i;
+    while(j < faces.size() && faces[j].key == faces[i].key) ++j;
+    const Face_use& u = faces[i];
+    if(j - i > 2) ++overshared;
+    else if(j - i == 1)
+      bad_boundary += m.element(u.element).neighbors[u.face] != Mesh::none || m.boundary_face_id(u.element, u.face) == 0;
+    else {
+      const Face_use& w = faces[i + 1];
+      bad_neighbours += m.element(u.element).neighbors[u.face] != w.element ||
+                        m.element(w.element).neighbors[w.face] != u.element;
+    }
+    i = j;
+  }
+  EXPECT_EQ(overshared, 0u);
+  EXPECT_EQ(bad_boundary, 0u) << "faces of one leaf that are not on the box boundary";
+  EXPECT_EQ(bad_neighbours, 0u);
+}
+
+std::set<double> qualities(const Mesh& m)
+{
+  std::set<double> q;
+  m.for_each_leaf([&](Index e) {
+    const auto v = m.positively_oriented(e);
+    const double r = CGAL::Meccano_3::mean_ratio(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3]));
+    q.insert(std::round(r * 1e9) / 1e9);
+  });
+  return q;
+}
+
+// Leaves as sets of vertex positions, to compare meshes whatever the numbering.
+std::set<std::vector<double>> leaf_shapes(const Mesh& m)
+{
+  std::set<std::vector<double>> s;
+  m.for_each_leaf([&](Index e) {
+    std::vector<std::array<double, 3>> p;
+    for(Index v : m.element(e).vertices) p.push_back(m.point(v));
+    std::sort(p.begin(), p.end());
+    std::vector<double> key;
+    for(const auto& x : p) key.insert(key.end(), x.begin(), x.end());
+    s.insert(key);
+  });
+  return s;
+}
+
+TEST(NestedMesh, KuhnCube)
+{
+  Mesh m;
+  EXPECT_EQ(m.number_of_leaves(), 6u);
+  EXPECT_EQ(m.number_of_vertices(), 8u);
+  expect_conforming(m);
+  std::size_t boundary = 0;
+  m.for_each_leaf([&](Index e) {
+    EXPECT_EQ(m.element(e).vertices[0], 0u);
+    EXPECT_EQ(m.element(e).vertices[1], 7u) << "every root is refined along the main diagonal";
+    for(int f = 0; f < 4; ++f) boundary += m.boundary_face_id(e, f) != 0;
+  });
+  EXPECT_EQ(boundary, 12u);
+  EXPECT_EQ(qualities(m), std::set<double>{0.755952630});
+}
+
+TEST(NestedMesh, UniformRefinementCountsAndClasses)
+{
+  Mesh m;
+  m.refine_uniformly(1);
+  EXPECT_EQ(m.number_of_leaves(), 12u) << "the first bisection splits the six roots at once";
+  EXPECT_EQ(m.number_of_vertices(), 9u);
+  for(int level = 2; level <= 9; ++level) {
+    m.refine_uniformly(1);
+    EXPECT_EQ(m.number_of_leaves(), 6u << level);
+    expect_conforming(m);
+  }
+  // After 9 bisections (three rounds of three) the Kuhn cube is back at 1/8 size: a 8x8x8 grid.
+  EXPECT_EQ(m.number_of_vertices(), 9u * 9u * 9u);
+  EXPECT_EQ(qualities(m), std::set<double>{0.755952630});
+  Mesh a, b;
+  a.refine_uniformly(1);
+  b.refine_uniformly(2);
+  EXPECT_EQ(qualities(a), std::set<double>{0.761952505}) << "type 1";
+  EXPECT_EQ(qualities(b), std::set<double>{0.800000000}) << "type 2";
+}
+
+TEST(NestedMesh, RandomLocalRefinementStaysConformingInThreeClasses)
+{
+  for(unsigned seed : {1u, 2u, 3u}) {
+    Mesh m;
+    std::mt19937 random(seed);
+    // A few deep marks per round on random leaves: strongly graded meshes.
+    for(int round = 0; round < 40 && m.number_of_leaves() < 20000; ++round) {
+      std::vector<Index> leaves;
+      m.for_each_leaf([&](Index e) { leaves.push_back(e); });
+      for(int k = 0; k < 6; ++k) m.set_mark(leaves[random() % leaves.size()], 1 + int(random() % 3));
+      m.refine_marked();
+      expect_conforming(m);
+    }
+    EXPECT_GT(m.number_of_leaves(), 5000u);
+    const std::set<double> classes = qualities(m);
+    EXPECT_LE(classes.size(), 3u);
+    for(double q : classes) EXPECT_TRUE(q == 0.755952630 || q == 0.761952505 || q == 0.8) << q;
+  }
+}
+
+TEST(NestedMesh, RefinementIsNestedAndDeterministic)
+{
+  Mesh m, twin;
+  m.refine_uniformly(3);
+  twin.refine_uniformly(3);
+  std::mt19937 random(7);
+  for(int round = 0; round < 8; ++round) {
+    std::vector<std::array<double, 3>> before;
+    for(Index v = 0; v < m.vertex_index_end(); ++v) before.push_back(m.point(v));
+    std::vector<Index> leaves;
+    m.for_each_leaf([&](Index e) { leaves.push_back(e); });
+    for(Index e : leaves)
+      if(random() % 8 == 0) {
+        m.set_mark(e, 1);
+        twin.set_mark(e, 1);
+      }
+    m.refine_marked();
+    twin.refine_marked();
+    for(Index v = 0; v < before.size(); ++v) EXPECT_EQ(m.point(v), before[v]) << "vertex " << v << " moved or vanished";
+    // Every leaf descends from a leaf of the previous mesh.
+    const std::set<Index> previous(leaves.begin(), leaves.end());
+    m.for_each_leaf([&](Index e) {
+      Index a = e;
+      while(a != Mesh::none && !previous.count(a)) a = m.element(a).parent;
+      EXPECT_NE(a, Mesh::none);
+    });
+  }
+  ASSERT_EQ(m.element_index_end(), twin.element_index_end());
+  for(Index e = 0; e < m.element_index_end(); ++e) EXPECT_EQ(m.element(e).vertices, twin.element(e).vertices);
+}
+
+TEST(NestedMesh, CoarseningRestoresTheEarlierMeshExactly)
+{
+  Mesh m;
+  m.refine_uniformly(3);
+  const auto shapes = leaf_shapes(m);
+  const std::size_t vertices = m.number_of_vertices();
+  std::mt19937 random(11);
+  for(int round = 0; round < 6; ++round) {
+    std::vector<Index> leaves;
+    m.for_each_leaf([&](Index e) { leaves.push_back(e); });
+    for(Index e : leaves)
+      if(random() % 6 == 0) m.set_mark(e, 1 + int(random() % 2));
+    m.refine_marked();
+  }
+  ASSERT_GT(m.number_of_leaves(), 5 * shapes.size());
+  // Coarsen everything finer than level 3, in as many passes as it takes.
+  for(int pass = 0; pass < 64 && m.number_of_leaves() > shapes.size(); ++pass) {
+    m.for_each_leaf([&](Index e) {
+      if(m.element(e).level > 3) m.set_mark(e, -1);
+    });
+    m.coarsen_marked();
+    expect_conforming(m);
+  }
+  EXPECT_EQ(m.number_of_leaves(), shapes.size());
+  EXPECT_EQ(m.number_of_vertices(), vertices);
+  EXPECT_EQ(leaf_shapes(m), shapes);
+}
+
+TEST(NestedMesh, CoarseningNeedsTheWholeRing)
+{
+  Mesh m;
+  m.refine_uniformly(1); // the six roots bisected around the main diagonal
+  // Mark only one child: the ring of six parents cannot be coarsened.
+  m.set_mark(m.element(0).first_child, -1);
+  EXPECT_EQ(m.coarsen_marked(), 0u);
+  EXPECT_EQ(m.number_of_leaves(), 12u);
+  m.for_each_leaf([&](Index e) { m.set_mark(e, -1); });
+  EXPECT_EQ(m.coarsen_marked(), 6u);
+  EXPECT_EQ(m.number_of_leaves(), 6u);
+  EXPECT_EQ(m.number_of_vertices(), 8u);
+  expect_conforming(m);
+  // The freed slots are reused by the next refinement.
+  const std::size_t end = m.element_index_end();
+  m.refine_uniformly(1);
+  EXPECT_EQ(m.element_index_end(), end);
+  expect_conforming(m);
+}
+
+TEST(NestedMesh, BoxMeccano)
+{
+  Mesh m({2., 1., 0.5});
+  m.refine_uniformly(4);
+  expect_conforming(m);
+  std::mt19937 random(5);
+  std::vector<Index> leaves;
+  m.for_each_leaf([&](Index e) { leaves.push_back(e); });
+  for(Index e : leaves)
+    if(random() % 4 == 0) m.set_mark(e, 2);
+  m.refine_marked();
+  expect_conforming(m);
+}
+
+} // namespace
