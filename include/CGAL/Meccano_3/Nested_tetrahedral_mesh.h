@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
@@ -109,7 +110,12 @@ public:
   /// vertex f) of leaf `e` when that face is on the boundary of the box, 0 otherwise.
   int boundary_face_id(Index e, int f) const
   {
-    if(elements_[e].neighbors[f] != none) return 0;
+    return elements_[e].neighbors[f] != none ? 0 : boundary_face_id_of_element(e, f);
+  }
+
+  /// The cube face id on which face `f` of element `e` (a leaf or not) lies, 0 if none.
+  int boundary_face_id_of_element(Index e, int f) const
+  {
     const auto& v = elements_[e].vertices;
     const Index a = v[(f + 1) % 4], b = v[(f + 2) % 4], c = v[(f + 3) % 4];
     for(int axis = 0; axis < 3; ++axis)
@@ -118,6 +124,52 @@ public:
         if(points_[a][axis] == x && points_[b][axis] == x && points_[c][axis] == x) return 2 * axis + 2 - side;
       }
     return 0;
+  }
+
+  /// The leaves as a plain mesh, with vertices renumbered 0..n-1 in increasing nested index.
+  struct Leaf_mesh
+  {
+    std::vector<Point> points;                           ///< meccano coordinates
+    std::vector<std::array<Index, 4>> tetrahedra;        ///< positively oriented, in leaf index order
+    std::vector<std::array<Index, 3>> boundary_triangles; ///< outward
+    std::vector<std::uint8_t> boundary_patches;          ///< cube face id of each boundary triangle
+    std::vector<std::uint8_t> vertex_face;               ///< a cube face id the vertex lies on, 0 inside
+    std::vector<Index> nested_vertex;                    ///< the vertex's index in the nested mesh
+  };
+
+  Leaf_mesh leaf_mesh() const
+  {
+    Leaf_mesh m;
+    std::vector<Index> index(points_.size(), none);
+    for_each_leaf([&](Index e) {
+      for(Index v : elements_[e].vertices) index[v] = 0;
+    });
+    for(Index v = 0; v < points_.size(); ++v)
+      if(index[v] == 0) {
+        index[v] = static_cast<Index>(m.points.size());
+        m.points.push_back(points_[v]);
+        m.nested_vertex.push_back(v);
+      }
+    m.vertex_face.assign(m.points.size(), 0);
+    // Faces of a positively oriented (v0, v1, v2, v3) opposite each vertex, normals outward.
+    static const int face_vertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    for_each_leaf([&](Index e) {
+      const std::array<Index, 4> v = positively_oriented(e);
+      m.tetrahedra.push_back({index[v[0]], index[v[1]], index[v[2]], index[v[3]]});
+      for(int j = 0; j < 4; ++j) {
+        // The local face of the stored order opposite v[j]: v[2] and v[3] swap when negative.
+        const int stored = (elements_[e].flags & negative_flag) && j >= 2 ? 5 - j : j;
+        const int id = boundary_face_id(e, stored);
+        if(id == 0) continue;
+        std::array<Index, 3> t;
+        for(int k = 0; k < 3; ++k) t[k] = index[v[face_vertex[j][k]]];
+        m.boundary_triangles.push_back(t);
+        m.boundary_patches.push_back(static_cast<std::uint8_t>(id));
+        for(Index x : t)
+          if(m.vertex_face[x] == 0) m.vertex_face[x] = static_cast<std::uint8_t>(id);
+      }
+    });
+    return m;
   }
   /// @}
 
@@ -131,18 +183,24 @@ public:
   /// Throws std::length_error beyond 2^32 elements or level 255.
   std::size_t refine_marked()
   {
-    const std::size_t before = bisections_;
     worklist_.clear();
     for(Index e = 0; e < elements_.size(); ++e)
       if(is_leaf(e) && elements_[e].mark > 0) worklist_.push_back(e);
-    // Process in increasing index order so that the result depends only on the marks.
-    std::reverse(worklist_.begin(), worklist_.end());
-    while(!worklist_.empty()) {
-      const Index e = worklist_.back();
-      worklist_.pop_back();
-      if(is_leaf(e) && elements_[e].mark > 0) bisect(e);
-    }
-    return bisections_ - before;
+    return process_worklist();
+  }
+
+  /// Bisects the leaves `elements` (once, or as marked if more), as `refine_marked()` does, without
+  /// looking at the other leaves' marks.
+  template <class IndexRange>
+  std::size_t refine(const IndexRange& elements)
+  {
+    worklist_.clear();
+    for(Index e : elements)
+      if(is_leaf(e)) {
+        elements_[e].mark = std::max<std::int8_t>(elements_[e].mark, 1);
+        worklist_.push_back(e);
+      }
+    return process_worklist();
   }
 
   /// Bisects every leaf `levels` times.
@@ -198,6 +256,20 @@ public:
 
 private:
   static constexpr std::uint8_t negative_flag = 1, free_flag = 2;
+
+  std::size_t process_worklist()
+  {
+    const std::size_t before = bisections_;
+    // In increasing index order, so that the result depends only on the marks.
+    if(std::is_sorted(worklist_.begin(), worklist_.end())) std::reverse(worklist_.begin(), worklist_.end());
+    else std::sort(worklist_.begin(), worklist_.end(), std::greater<Index>());
+    while(!worklist_.empty()) {
+      const Index e = worklist_.back();
+      worklist_.pop_back();
+      if(is_leaf(e) && elements_[e].mark > 0) bisect(e);
+    }
+    return bisections_ - before;
+  }
 
   double orientation(const std::array<Index, 4>& v) const
   {

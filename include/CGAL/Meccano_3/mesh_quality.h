@@ -10,6 +10,7 @@
 
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
+#include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -29,23 +30,6 @@
 namespace CGAL {
 namespace Meccano_3 {
 
-namespace internal {
-
-using Vec3 = std::array<double, 3>;
-
-template <class Point>
-Vec3 to_vec(const Point& p)
-{
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-}
-inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 cross(const Vec3& a, const Vec3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-} // namespace internal
 
 /// \ingroup PkgMeccano3Ref
 /// The mean ratio of the tetrahedron (p0, p1, p2, p3): q = 12 (3|V|)^(2/3) / sum of the squared edge
@@ -56,9 +40,9 @@ inline double mean_ratio(const internal::Vec3& p0, const internal::Vec3& p1, con
                          const internal::Vec3& p3)
 {
   using namespace internal;
-  const Vec3 a = sub(p1, p0), b = sub(p2, p0), c = sub(p3, p0);
+  const Vec3 a = p1 - p0, b = p2 - p0, c = p3 - p0;
   const double det = dot(a, cross(b, c)); // 6 V
-  const Vec3 ab = sub(b, a), ac = sub(c, a), bc = sub(c, b);
+  const Vec3 ab = b - a, ac = c - a, bc = c - b;
   const double squares = dot(a, a) + dot(b, b) + dot(c, c) + dot(ab, ab) + dot(ac, ac) + dot(bc, bc);
   if(squares <= 0 || det == 0) return 0.;
   const double q = 12. * std::cbrt(0.25 * det * det) / squares; // (3|V|)^(2/3) = (|det|/2)^(2/3)
@@ -85,8 +69,8 @@ inline std::array<double, 6> dihedral_angles(const internal::Vec3& p0, const int
   Vec3 n[4]; // normal of the face opposite vertex k, pointing away from vertex k
   for(int k = 0; k < 4; ++k) {
     const Vec3& a = p[opposite_face[k][0]];
-    n[k] = cross(sub(p[opposite_face[k][1]], a), sub(p[opposite_face[k][2]], a));
-    if(dot(n[k], sub(p[k], a)) > 0) n[k] = {-n[k][0], -n[k][1], -n[k][2]};
+    n[k] = cross(p[opposite_face[k][1]] - a, p[opposite_face[k][2]] - a);
+    if(dot(n[k], p[k] - a) > 0) n[k] = {-n[k][0], -n[k][1], -n[k][2]};
   }
   // The dihedral angle at edge (i, j) lies between the faces opposite the two other vertices.
   static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};

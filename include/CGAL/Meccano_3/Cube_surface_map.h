@@ -1,0 +1,398 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The bijection phi between the boundary of the unit cube [0,1]^3 and the solid's surface: each patch
+// of a cube-compatible partition is mapped onto its cube face by Floater's mean value parametrization
+// (CGAL Surface_mesh_parameterization), with its border on the square by chord length, side by side.
+
+#ifndef CGAL_MECCANO_3_CUBE_SURFACE_MAP_H
+#define CGAL_MECCANO_3_CUBE_SURFACE_MAP_H
+
+#include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/Surface_partition.h>
+#include <CGAL/Meccano_3/internal/cube_topology.h>
+#include <CGAL/Meccano_3/internal/vec3.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Meccano_3 {
+
+/// \ingroup PkgMeccano3Ref
+/// Figures of the face maps and of their checks.
+struct Face_map_report
+{
+  Error_code status = Error_code::SUCCESS;
+  std::string message;
+  std::array<std::size_t, 6> patch_vertices{}, patch_triangles{};
+  double border_discrepancy = 0;  ///< largest difference between the two patches' points on a shared border
+  std::size_t non_positive_triangles = 0; ///< parameter triangles not positively oriented on their face
+  double min_parameter_area = 0;  ///< smallest parameter triangle area (the cube face has area 1)
+  double max_area_defect = 0;     ///< largest |1 - sum of the parameter areas| over the six faces
+  double seconds = 0;
+};
+
+/// \ingroup PkgMeccano3Ref
+/// A point of the cube's boundary: its face id (1..6) and its point of [0,1]^3.
+struct Cube_point
+{
+  int face = 0;
+  std::array<double, 3> point{};
+};
+
+/// \ingroup PkgMeccano3Ref
+/// The bijection between the boundary of [0,1]^3 and a surface partitioned into six patches, piecewise
+/// linear on the (refined) surface triangulation: every vertex has a point on the cube and the
+/// triangles of each patch tile its face. Queries go both ways: `to_surface()` locates a cube point in
+/// its face's parameter triangulation (a walk from a hint, or an AABB tree of the flattened surface),
+/// `to_cube()` finds the closest surface point (an AABB tree) and interpolates.
+template <class K>
+class Cube_surface_map
+{
+public:
+  using Point = std::array<double, 3>;
+  using Index = std::uint32_t;
+  static constexpr Index none = UINT32_MAX;
+
+  /// Maps each patch of `partition` onto its face. Returns the status with the figures; on failure
+  /// the map is empty.
+  Face_map_report build(const Surface_partition& partition)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    Face_map_report report;
+    points_ = partition.points;
+    triangles_ = partition.triangles;
+    patch_ = partition.patch;
+    cube_.assign(points_.size(), Point{0., 0., 0.});
+    set_borders(partition, report);
+    for(int f = 1; f <= 6 && report.status == Error_code::SUCCESS; ++f) map_patch(partition, f, report);
+    if(report.status == Error_code::SUCCESS) check(report);
+    if(report.status != Error_code::SUCCESS) {
+      clear();
+    } else {
+      build_queries();
+      report.message = "six patches mapped one-to-one onto their faces";
+    }
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  }
+
+  void clear()
+  {
+    points_.clear();
+    cube_.clear();
+    triangles_.clear();
+    patch_.clear();
+    tree_.reset();
+    flat_tree_.reset();
+  }
+
+  /// \name The piecewise linear map
+  /// @{
+  const std::vector<Point>& surface_points() const { return points_; }
+  /// The point of every vertex on the boundary of [0,1]^3.
+  const std::vector<Point>& cube_points() const { return cube_; }
+  const std::vector<std::array<Index, 3>>& triangles() const { return triangles_; }
+  /// The cube face id (1..6) of every triangle.
+  const std::vector<std::uint8_t>& patches() const { return patch_; }
+  /// @}
+
+  /// The surface point of the cube point `c` (on face `face` of [0,1]^3). `hint`, a triangle near
+  /// `c` (from an earlier `locate()`), makes the query a short walk.
+  Point to_surface(int face, const Point& c, Index hint = none) const
+  {
+    using namespace internal;
+    std::array<double, 3> bary;
+    const Index t = locate(face, c, bary, hint);
+    const auto& v = triangles_[t];
+    return bary[0] * points_[v[0]] + bary[1] * points_[v[1]] + bary[2] * points_[v[2]];
+  }
+
+  /// The triangle of face `face`'s parameter triangulation that contains the cube point `c`, and the
+  /// barycentric coordinates of `c` in it (clamped to the triangle when `c` is outside by rounding).
+  /// From `hint` it walks towards `c` across the triangles' edges; without a hint, or when the walk
+  /// goes astray, the flattened surface's AABB tree answers.
+  Index locate(int face, const Point& c, std::array<double, 3>& bary, Index hint = none) const
+  {
+    Index t = hint;
+    if(t != none && patch_[t] == face && walk(face, c, t, bary)) return t;
+    const auto closest = flat_tree_->closest_point_and_primitive(typename K::Point_3(c[0], c[1], c[2]));
+    t = static_cast<Index>(closest.second - flat_triangles_.begin());
+    // The closest triangle may lie on the adjacent face when c is on a cube edge: its own face's
+    // coordinates serve, the border being shared.
+    barycentric(t, patch_[t], c, bary);
+    clamp(bary);
+    return t;
+  }
+
+  /// The cube point of the surface point closest to `p`.
+  template <class Point_3>
+  Cube_point to_cube(const Point_3& p) const
+  {
+    using namespace internal;
+    const typename K::Point_3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    const auto closest = tree_->closest_point_and_primitive(q);
+    const Index t = static_cast<Index>(closest.second - triangle_3_.begin());
+    const auto& v = triangles_[t];
+    const Vec3 x = to_vec(closest.first);
+    // Barycentric coordinates in the triangle's plane.
+    const Vec3 e1 = points_[v[1]] - points_[v[0]], e2 = points_[v[2]] - points_[v[0]], d = x - points_[v[0]];
+    const double a = dot(e1, e1), b = dot(e1, e2), c = dot(e2, e2), r = dot(d, e1), s = dot(d, e2);
+    const double det = a * c - b * b;
+    double l1 = det > 0 ? (c * r - b * s) / det : 0., l2 = det > 0 ? (a * s - b * r) / det : 0.;
+    l1 = std::clamp(l1, 0., 1.);
+    l2 = std::clamp(l2, 0., 1. - l1);
+    Cube_point result;
+    result.face = patch_[t];
+    result.point = (1. - l1 - l2) * cube_[v[0]] + l1 * cube_[v[1]] + l2 * cube_[v[2]];
+    return result;
+  }
+
+private:
+  void barycentric(Index t, int face, const Point& c, std::array<double, 3>& b) const
+  {
+    const int a1 = (internal::face_axis(face) + 1) % 3, a2 = (internal::face_axis(face) + 2) % 3;
+    const auto& tri = triangles_[t];
+    const double x0 = cube_[tri[0]][a1], y0 = cube_[tri[0]][a2];
+    const double x1 = cube_[tri[1]][a1], y1 = cube_[tri[1]][a2];
+    const double x2 = cube_[tri[2]][a1], y2 = cube_[tri[2]][a2];
+    const double u = c[a1], v = c[a2];
+    const double det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    b[1] = ((u - x0) * (y2 - y0) - (x2 - x0) * (v - y0)) / det;
+    b[2] = ((x1 - x0) * (v - y0) - (u - x0) * (y1 - y0)) / det;
+    b[0] = 1. - b[1] - b[2];
+  }
+
+  static void clamp(std::array<double, 3>& b)
+  {
+    if(std::min({b[0], b[1], b[2]}) >= 0) return;
+    for(double& x : b) x = std::max(x, 0.);
+    const double sum = b[0] + b[1] + b[2];
+    for(double& x : b) x /= sum;
+  }
+
+  // Visibility walk in the parameter triangulation of `face`: across the edge facing c, the most
+  // negative barycentric coordinate first. Gives up (returns false) after a bounded number of steps
+  // or at the face's border, where the caller's fallback takes over.
+  bool walk(int face, const Point& c, Index& t, std::array<double, 3>& b) const
+  {
+    const double tolerance = -1e-12;
+    for(int step = 0; step < 256; ++step) {
+      barycentric(t, face, c, b);
+      int k = 0;
+      for(int i = 1; i < 3; ++i)
+        if(b[i] < b[k]) k = i;
+      if(b[k] >= tolerance) {
+        clamp(b);
+        return true;
+      }
+      // The edge opposite corner k is halfedge (k + 1) mod 3 of the triangle.
+      const Index next = neighbor_[3 * t + (k + 1) % 3];
+      if(next == none || patch_[next] != face) return false;
+      t = next;
+    }
+    return false;
+  }
+
+  // The points of the border vertices, by chord length along each cube edge: computed once per
+  // edge, so both patches that share it agree exactly.
+  void set_borders(const Surface_partition& partition, Face_map_report&)
+  {
+    using namespace internal;
+    border_.assign(points_.size(), 0);
+    const auto& edges = cube_edges();
+    for(int k = 0; k < 12; ++k) {
+      const auto& path = partition.borders[k];
+      std::vector<double> length(path.size(), 0.);
+      for(std::size_t i = 1; i < path.size(); ++i)
+        length[i] = length[i - 1] + norm(points_[path[i]] - points_[path[i - 1]]);
+      const Vec3 c0 = corner_point(edges[k].corner[0]), c1 = corner_point(edges[k].corner[1]);
+      for(std::size_t i = 0; i < path.size(); ++i) {
+        const double t = i + 1 == path.size() ? 1. : length[i] / length.back();
+        cube_[path[i]] = c0 + t * (c1 - c0);
+        border_[path[i]] = 1;
+      }
+    }
+  }
+
+  void map_patch(const Surface_partition& partition, int f, Face_map_report& report)
+  {
+    namespace SMP = CGAL::Surface_mesh_parameterization;
+    using namespace internal;
+    using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
+    using vertex_descriptor = typename Mesh::Vertex_index;
+    Mesh mesh;
+    std::vector<vertex_descriptor> local(points_.size(), vertex_descriptor());
+    std::vector<Index> global;
+    for(Index t = 0; t < triangles_.size(); ++t) {
+      if(patch_[t] != f) continue;
+      std::array<vertex_descriptor, 3> v;
+      for(int i = 0; i < 3; ++i) {
+        const Index g = triangles_[t][i];
+        if(local[g] == vertex_descriptor()) {
+          local[g] = mesh.add_vertex(typename K::Point_3(points_[g][0], points_[g][1], points_[g][2]));
+          global.push_back(g);
+        }
+        v[i] = local[g];
+      }
+      if(mesh.add_face(v[0], v[1], v[2]) == Mesh::null_face()) {
+        report.status = Error_code::FACE_MAP_FAILED;
+        report.message = "patch " + std::to_string(f) + " is not a manifold surface";
+        return;
+      }
+    }
+    report.patch_vertices[f - 1] = num_vertices(mesh);
+    report.patch_triangles[f - 1] = num_faces(mesh);
+
+    // The patch's four corners, in the order of its border cycle.
+    typename Mesh::Halfedge_index border;
+    for(auto h : mesh.halfedges())
+      if(mesh.is_border(h)) {
+        border = h;
+        break;
+      }
+    std::vector<vertex_descriptor> corners;
+    std::vector<int> corner_ids;
+    for(auto h : CGAL::halfedges_around_face(border, mesh)) {
+      const Index g = global[mesh.source(h)];
+      for(int c = 0; c < 8; ++c)
+        if(partition.corners[c] == g) {
+          corners.push_back(mesh.source(h));
+          corner_ids.push_back(c);
+        }
+    }
+    if(corners.size() != 4) {
+      report.status = Error_code::FACE_MAP_FAILED;
+      report.message = "patch " + std::to_string(f) + " has " + std::to_string(corners.size()) +
+                       " corners on its border instead of 4";
+      return;
+    }
+
+    using Border = SMP::Square_border_arc_length_parameterizer_3<Mesh>;
+    using Solver = CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+    using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border, Solver>;
+    auto uv = mesh.template add_property_map<vertex_descriptor, typename K::Point_2>("v:uv").first;
+    const SMP::Error_code status =
+      SMP::parameterize(mesh, Parameterizer(Border(corners[0], corners[1], corners[2], corners[3])), border, uv);
+    if(status != SMP::OK) {
+      report.status = Error_code::FACE_MAP_FAILED;
+      report.message = "patch " + std::to_string(f) + ": " + SMP::get_error_message(status);
+      return;
+    }
+
+    // The unit square onto the face: each corner's (u, v) is one of the square's corners.
+    Vec3 at[2][2];
+    bool placed[2][2] = {{false, false}, {false, false}};
+    for(std::size_t i = 0; i < 4; ++i) {
+      const auto p = get(uv, corners[i]);
+      const int u = p.x() > 0.5, v = p.y() > 0.5;
+      at[u][v] = corner_point(corner_ids[i]);
+      placed[u][v] = true;
+    }
+    const Vec3 origin = at[0][0], du = at[1][0] - at[0][0], dv = at[0][1] - at[0][0];
+    const bool square = placed[0][0] && placed[1][0] && placed[0][1] && placed[1][1] &&
+                        std::abs(dot(du, du) - 1) + std::abs(dot(dv, dv) - 1) + std::abs(dot(du, dv)) == 0 &&
+                        at[1][1] == origin + du + dv && origin[face_axis(f)] == face_side(f) &&
+                        du[face_axis(f)] == 0 && dv[face_axis(f)] == 0;
+    if(!square) {
+      report.status = Error_code::FACE_MAP_FAILED;
+      report.message = "patch " + std::to_string(f) + ": its corners are not those of its cube face";
+      return;
+    }
+    for(vertex_descriptor v : mesh.vertices()) {
+      const auto p = get(uv, v);
+      const Vec3 c = origin + CGAL::to_double(p.x()) * du + CGAL::to_double(p.y()) * dv;
+      const Index g = global[v];
+      if(border_[g]) {
+        // Compare with the shared chord-length points, which are kept.
+        report.border_discrepancy = std::max(report.border_discrepancy, norm(c - cube_[g]));
+      } else {
+        cube_[g] = c;
+      }
+    }
+  }
+
+  // Every parameter triangle positively oriented on its face, and the six triangulations tiling the
+  // six squares: positive areas that sum to 1 per face, with the borders fixed on the squares' sides.
+  void check(Face_map_report& report) const
+  {
+    using namespace internal;
+    std::array<double, 6> area{};
+    report.min_parameter_area = INFINITY;
+    for(Index t = 0; t < triangles_.size(); ++t) {
+      const int f = patch_[t];
+      const Vec3 n = cross(cube_[triangles_[t][1]] - cube_[triangles_[t][0]],
+                           cube_[triangles_[t][2]] - cube_[triangles_[t][0]]);
+      const double a = 0.5 * dot(n, face_normal(f));
+      if(!(a > 0)) ++report.non_positive_triangles;
+      report.min_parameter_area = std::min(report.min_parameter_area, a);
+      area[f - 1] += a;
+    }
+    for(double a : area) report.max_area_defect = std::max(report.max_area_defect, std::abs(1. - a));
+    if(report.non_positive_triangles > 0 || report.max_area_defect > 1e-9) {
+      report.status = Error_code::FACE_MAP_FAILED;
+      report.message = std::to_string(report.non_positive_triangles) +
+                       " parameter triangles are not positively oriented; the largest area defect of a face is " +
+                       std::to_string(report.max_area_defect);
+    }
+  }
+
+  void build_queries()
+  {
+    // Triangle adjacency (across the edge from corner i to corner i+1) for the walks.
+    internal::Triangle_surface adjacency;
+    adjacency.points = points_;
+    adjacency.triangles = triangles_;
+    adjacency.build_adjacency();
+    neighbor_.resize(adjacency.opposite.size());
+    for(std::size_t h = 0; h < neighbor_.size(); ++h) neighbor_[h] = internal::Triangle_surface::face(adjacency.opposite[h]);
+    auto triangle = [&](const std::vector<Point>& p, const std::array<Index, 3>& t) {
+      auto point = [&](Index v) { return typename K::Point_3(p[v][0], p[v][1], p[v][2]); };
+      return typename K::Triangle_3(point(t[0]), point(t[1]), point(t[2]));
+    };
+    triangle_3_.clear();
+    flat_triangles_.clear();
+    for(const auto& t : triangles_) {
+      triangle_3_.push_back(triangle(points_, t));
+      flat_triangles_.push_back(triangle(cube_, t));
+    }
+    tree_ = std::make_unique<Tree>(triangle_3_.begin(), triangle_3_.end());
+    tree_->accelerate_distance_queries();
+    flat_tree_ = std::make_unique<Tree>(flat_triangles_.begin(), flat_triangles_.end());
+    flat_tree_->accelerate_distance_queries();
+  }
+
+  using Triangle_iterator = typename std::vector<typename K::Triangle_3>::const_iterator;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangle_iterator>>>;
+
+  std::vector<Point> points_, cube_;
+  std::vector<std::array<Index, 3>> triangles_;
+  std::vector<std::uint8_t> patch_;
+  std::vector<char> border_;
+  std::vector<Index> neighbor_; // per halfedge, the triangle across it
+  std::vector<typename K::Triangle_3> triangle_3_, flat_triangles_;
+  std::unique_ptr<Tree> tree_, flat_tree_;
+};
+
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_CUBE_SURFACE_MAP_H

@@ -1,0 +1,148 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Where the meccano (a cube) sits in the solid: a centre well inside (the centroid is often outside a
+// non-convex solid), axes along the solid's principal directions, and a size that keeps it inside.
+
+#ifndef CGAL_MECCANO_3_MECCANO_PLACEMENT_H
+#define CGAL_MECCANO_3_MECCANO_PLACEMENT_H
+
+#include <CGAL/Meccano_3/internal/vec3.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace CGAL {
+namespace Meccano_3 {
+
+/// \ingroup PkgMeccano3Ref
+/// A cube in the solid: the unit cube [0,1]^3 of the meccano's coordinates maps to
+/// `center + sum_i (u_i - 1/2) size axes[i]`.
+struct Meccano_placement
+{
+  using Vector = std::array<double, 3>;
+  Vector center{0., 0., 0.};
+  std::array<Vector, 3> axes{{{1., 0., 0.}, {0., 1., 0.}, {0., 0., 1.}}}; ///< orthonormal, right-handed
+  double size = 1.;                 ///< edge length
+  double clearance = 0.;            ///< distance from the centre to the surface
+
+  /// The point of the solid's space at meccano coordinates `u` in [0,1]^3.
+  Vector to_solid(const Vector& u) const
+  {
+    Vector p = center;
+    for(int i = 0; i < 3; ++i)
+      for(int k = 0; k < 3; ++k) p[k] += (u[i] - 0.5) * size * axes[i][k];
+    return p;
+  }
+};
+
+namespace internal {
+
+// Principal axes of the surface's area distribution, largest extent first, right-handed, each with
+// its largest component positive (so the result does not depend on the eigen solver's signs).
+template <class TriangleMesh, class VPM>
+std::array<Vec3, 3> principal_axes(const TriangleMesh& tm, VPM vpm)
+{
+  Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double area = 0;
+  std::vector<std::array<Eigen::Vector3d, 3>> corners;
+  for(auto f : faces(tm)) {
+    std::array<Eigen::Vector3d, 3> p;
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
+      const auto q = get(vpm, v);
+      p[i++] = Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    }
+    const double a = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    area += a;
+    mean += a * (p[0] + p[1] + p[2]) / 3.;
+    corners.push_back(p);
+  }
+  mean /= area;
+  for(const auto& p : corners) {
+    const double a = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    // Exact second moment of a triangle: (sum of outer products + outer product of the sum) / 12.
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for(const auto& x : p) {
+      m += (x - mean) * (x - mean).transpose();
+      sum += x - mean;
+    }
+    moment += a / 12. * (m + sum * sum.transpose());
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(moment);
+  std::array<Vec3, 3> axes;
+  for(int i = 0; i < 2; ++i) {
+    Eigen::Vector3d e = solver.eigenvectors().col(2 - i);
+    int largest = 0;
+    for(int k = 1; k < 3; ++k)
+      if(std::abs(e[k]) > std::abs(e[largest])) largest = k;
+    if(e[largest] < 0) e = -e;
+    axes[i] = {e[0], e[1], e[2]};
+  }
+  axes[2] = cross(axes[0], axes[1]);
+  return axes;
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Ref
+/// Places a cube in the closed surface `tm`: its centre is the sampled inside point farthest from the
+/// surface (a grid over the bounding box, then two finer grids around the best point), its size that of
+/// the largest cube with that centre whose circumscribed sphere is inside, its axes the solid's
+/// principal axes when `principal_axes` is true and the coordinate axes otherwise.
+template <class K, class TriangleMesh>
+Meccano_placement place_meccano(const TriangleMesh& tm, bool principal_axes = true, int grid = 12)
+{
+  using Point = typename K::Point_3;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  Tree tree(faces(tm).first, faces(tm).second, tm);
+  tree.accelerate_distance_queries();
+  const CGAL::Side_of_triangle_mesh<TriangleMesh, K> inside(tree);
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(tm);
+
+  Meccano_placement placement;
+  double best = -1;
+  auto consider = [&](double x, double y, double z) {
+    const Point p(x, y, z);
+    if(inside(p) != CGAL::ON_BOUNDED_SIDE) return;
+    const double d = tree.squared_distance(p);
+    if(d > best) {
+      best = d;
+      placement.center = {x, y, z};
+    }
+  };
+  const double step[3] = {(box.xmax() - box.xmin()) / grid, (box.ymax() - box.ymin()) / grid,
+                          (box.zmax() - box.zmin()) / grid};
+  for(int i = 0; i < grid; ++i)
+    for(int j = 0; j < grid; ++j)
+      for(int k = 0; k < grid; ++k)
+        consider(box.xmin() + (i + 0.5) * step[0], box.ymin() + (j + 0.5) * step[1], box.zmin() + (k + 0.5) * step[2]);
+  for(double scale : {1. / 3., 1. / 9.}) {
+    const auto c = placement.center;
+    for(int i = -3; i <= 3; ++i)
+      for(int j = -3; j <= 3; ++j)
+        for(int k = -3; k <= 3; ++k)
+          consider(c[0] + i * scale * step[0], c[1] + j * scale * step[1], c[2] + k * scale * step[2]);
+  }
+  placement.clearance = best > 0 ? std::sqrt(best) : 0.;
+  placement.size = 2. * placement.clearance / std::sqrt(3.);
+  if(principal_axes) placement.axes = internal::principal_axes(tm, get(CGAL::vertex_point, tm));
+  return placement;
+}
+
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_MECCANO_PLACEMENT_H

@@ -1,0 +1,613 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The partition of a genus-zero surface into six patches with the face structure of a cube: each
+// patch a disk, patch i meeting exactly the four patches of the faces adjacent to face i along one
+// path each, and eight corners where three patches meet in the cube's cyclic order.
+
+#ifndef CGAL_MECCANO_3_SURFACE_PARTITION_H
+#define CGAL_MECCANO_3_SURFACE_PARTITION_H
+
+#include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/internal/Triangle_surface.h>
+#include <CGAL/Meccano_3/internal/conformal_flow.h>
+#include <CGAL/Meccano_3/internal/cube_topology.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <numeric>
+#include <queue>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Meccano_3 {
+
+/// \ingroup PkgMeccano3Ref
+/// A triangulated surface split into six patches, one per cube face. The triangulation is the input's,
+/// possibly refined (midpoint subdivision of a coarse input, splits of dividing edges): its geometry is
+/// the input surface's.
+struct Surface_partition
+{
+  using Point = std::array<double, 3>;
+  std::vector<Point> points;
+  std::vector<std::array<std::uint32_t, 3>> triangles; ///< outward oriented
+  std::vector<std::uint8_t> patch;                    ///< cube face id 1..6 of each triangle
+  std::array<std::uint32_t, 8> corners{};              ///< the vertex at cube corner c = (x | y << 1 | z << 2)
+  /// The vertices along each cube edge, from its first corner to its second (edges listed by
+  /// `internal::cube_edges()`: along x, then y, then z).
+  std::array<std::vector<std::uint32_t>, 12> borders;
+};
+
+/// \ingroup PkgMeccano3Ref
+/// Whether a labelling of the triangles is compatible with the cube, and why not.
+struct Partition_check
+{
+  bool compatible = false;
+  std::string problem;                 ///< empty when compatible
+  std::array<std::size_t, 6> patch_triangles{};
+  std::array<std::size_t, 6> patch_components{};
+  std::size_t corner_vertices = 0;     ///< vertices where three patches meet
+  std::size_t bad_vertices = 0;        ///< four or more patches, or a patch pinched at the vertex
+  std::size_t opposite_contacts = 0;   ///< edges between patches of opposite faces
+};
+
+/// \ingroup PkgMeccano3Ref
+/// Options of `partition_surface()`.
+struct Partition_options
+{
+  /// Coarser inputs are subdivided (1 to 4, geometry unchanged) until they have this many triangles.
+  std::size_t minimum_triangles = 8000;
+  int max_flow_steps = 30;
+  double flow_time_step = 0.2;
+  /// Rotations of the cube on the flowed sphere tried, best balanced first, before giving up.
+  int rotation_candidates = 64;
+  /// The cube's axes in the input's frame (the first rotation tried).
+  std::array<std::array<double, 3>, 3> axes{{{1., 0., 0.}, {0., 1., 0.}, {0., 0., 1.}}};
+};
+
+/// \ingroup PkgMeccano3Ref
+/// Figures of `partition_surface()`.
+struct Partition_report
+{
+  Error_code status = Error_code::SUCCESS;
+  std::string message;
+  std::size_t input_triangles = 0, triangles = 0;
+  int subdivisions = 0;              ///< rounds of 1-to-4 subdivision of a coarse input
+  std::size_t split_edges = 0;       ///< dividing edges split for the face maps
+  int flow_steps = 0;
+  bool star_shaped = false;
+  double roundness = 0;
+  int rotations_tried = 0;
+  std::size_t relabelled_triangles = 0; ///< moved to a neighbouring patch by the repairs
+  double balance = 0;                ///< smallest over largest patch area
+  Partition_check check;
+  double seconds_flow = 0, seconds_labels = 0;
+};
+
+namespace internal {
+
+// 1-to-4 midpoint subdivision: the same surface with four times the triangles.
+inline void subdivide(Triangle_surface& s)
+{
+  std::vector<std::uint32_t> midpoint(3 * s.triangles.size(), Triangle_surface::none);
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  triangles.reserve(4 * s.triangles.size());
+  for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
+    if(midpoint[h] != Triangle_surface::none) continue;
+    midpoint[h] = midpoint[s.opposite[h]] = static_cast<std::uint32_t>(s.points.size());
+    s.points.push_back(0.5 * (s.points[s.source(h)] + s.points[s.target(h)]));
+  }
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+    const auto& t = s.triangles[f];
+    const std::uint32_t m0 = midpoint[3 * f], m1 = midpoint[3 * f + 1], m2 = midpoint[3 * f + 2];
+    triangles.push_back({t[0], m0, m2});
+    triangles.push_back({t[1], m1, m0});
+    triangles.push_back({t[2], m2, m1});
+    triangles.push_back({m0, m1, m2});
+  }
+  s.triangles.swap(triangles);
+  s.build_adjacency();
+}
+
+inline std::uint8_t label_of_direction(const std::array<Vec3, 3>& axes, const Vec3& d)
+{
+  int best = 0;
+  double best_value = -1;
+  double sign = 1;
+  for(int k = 0; k < 3; ++k) {
+    const double c = dot(axes[k], d);
+    if(std::abs(c) > best_value) {
+      best_value = std::abs(c);
+      best = k;
+      sign = c;
+    }
+  }
+  return static_cast<std::uint8_t>(face_id(best, sign > 0));
+}
+
+// Labels of the edge-connected components of each patch.
+inline std::vector<std::uint32_t> patch_components(const Triangle_surface& s, const std::vector<std::uint8_t>& label,
+                                                   std::uint32_t& count)
+{
+  std::vector<std::uint32_t> component(s.triangles.size(), Triangle_surface::none), stack;
+  count = 0;
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+    if(component[f] != Triangle_surface::none) continue;
+    component[f] = count;
+    stack.push_back(f);
+    while(!stack.empty()) {
+      const std::uint32_t g = stack.back();
+      stack.pop_back();
+      for(int i = 0; i < 3; ++i) {
+        const std::uint32_t n = Triangle_surface::face(s.opposite[3 * g + i]);
+        if(component[n] == Triangle_surface::none && label[n] == label[g]) {
+          component[n] = count;
+          stack.push_back(n);
+        }
+      }
+    }
+    ++count;
+  }
+  return component;
+}
+
+// Makes each patch one edge-connected piece: smaller pieces join the neighbouring patch they share
+// most edges with. Returns the number of triangles moved.
+inline std::size_t merge_islands(const Triangle_surface& s, const std::vector<double>& area, std::vector<std::uint8_t>& label)
+{
+  std::size_t moved = 0;
+  for(int iteration = 0; iteration < 32; ++iteration) {
+    std::uint32_t count = 0;
+    const std::vector<std::uint32_t> component = patch_components(s, label, count);
+    std::vector<double> component_area(count, 0.);
+    std::vector<std::uint8_t> component_label(count, 0);
+    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+      component_area[component[f]] += area[f];
+      component_label[component[f]] = label[f];
+    }
+    std::array<std::uint32_t, 7> largest;
+    largest.fill(Triangle_surface::none);
+    for(std::uint32_t c = 0; c < count; ++c) {
+      std::uint32_t& l = largest[component_label[c]];
+      if(l == Triangle_surface::none || component_area[c] > component_area[l]) l = c;
+    }
+    if(count <= 6) return moved;
+    // Every other piece goes to its most common neighbouring label.
+    std::vector<std::array<std::uint32_t, 7>> contacts(count);
+    for(auto& c : contacts) c.fill(0);
+    for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
+      const std::uint32_t f = Triangle_surface::face(h), g = Triangle_surface::face(s.opposite[h]);
+      if(label[f] != label[g]) ++contacts[component[f]][label[g]];
+    }
+    std::vector<std::uint8_t> target(count, 0);
+    for(std::uint32_t c = 0; c < count; ++c) {
+      if(largest[component_label[c]] == c) continue;
+      target[c] = static_cast<std::uint8_t>(std::max_element(contacts[c].begin() + 1, contacts[c].end()) - contacts[c].begin());
+    }
+    bool changed = false;
+    for(std::uint32_t f = 0; f < s.triangles.size(); ++f)
+      if(target[component[f]] != 0) {
+        label[f] = target[component[f]];
+        ++moved;
+        changed = true;
+      }
+    if(!changed) return moved;
+  }
+  return moved;
+}
+
+// A triangle whose neighbours across two of its edges share another label takes it: removes spikes.
+inline std::size_t smooth_labels(const Triangle_surface& s, std::vector<std::uint8_t>& label, int passes)
+{
+  std::size_t moved = 0;
+  for(int pass = 0; pass < passes; ++pass) {
+    std::vector<std::uint8_t> next = label;
+    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+      std::uint8_t n[3];
+      for(int i = 0; i < 3; ++i) n[i] = label[Triangle_surface::face(s.opposite[3 * f + i])];
+      for(int i = 0; i < 3; ++i)
+        if(n[i] != label[f] && (n[i] == n[(i + 1) % 3] || n[i] == n[(i + 2) % 3])) {
+          next[f] = n[i];
+          ++moved;
+          break;
+        }
+    }
+    label.swap(next);
+  }
+  return moved;
+}
+
+// The labels of the faces around vertex v, counter-clockwise.
+inline void labels_around(const Triangle_surface& s, const std::vector<std::uint8_t>& label, std::uint32_t v,
+                          std::vector<std::uint8_t>& out)
+{
+  out.clear();
+  const std::uint32_t start = s.out_halfedge[v];
+  std::uint32_t h = start;
+  do {
+    out.push_back(label[Triangle_surface::face(h)]);
+    h = s.next_around_source(h);
+  } while(h != start);
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Ref
+/// Checks every condition of a cube-compatible partition of the closed surface `s` labelled by
+/// `label` (a cube face id per triangle); when compatible, fills the corners and borders of `out`.
+inline Partition_check check_partition(const internal::Triangle_surface& s, const std::vector<std::uint8_t>& label,
+                                       Surface_partition* out = nullptr)
+{
+  using namespace internal;
+  Partition_check c;
+  for(std::uint8_t l : label) ++c.patch_triangles[l - 1];
+  std::uint32_t count = 0;
+  const std::vector<std::uint32_t> component = patch_components(s, label, count);
+  std::vector<char> seen(count, 0);
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f)
+    if(!seen[component[f]]) {
+      seen[component[f]] = 1;
+      ++c.patch_components[label[f] - 1];
+    }
+  for(int i = 0; i < 6; ++i)
+    if(c.patch_components[i] != 1) {
+      c.problem = "patch " + std::to_string(i + 1) + " has " + std::to_string(c.patch_components[i]) +
+                  " connected pieces";
+      return c;
+    }
+
+  // Edges between opposite patches, and the number of edges between each pair of patches.
+  std::array<std::array<std::size_t, 7>, 7> edges_between{};
+  for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
+    const std::uint8_t a = label[Triangle_surface::face(h)], b = label[Triangle_surface::face(s.opposite[h])];
+    if(a < b) {
+      ++edges_between[a][b];
+      if(!faces_adjacent(a, b)) ++c.opposite_contacts;
+    }
+  }
+  if(c.opposite_contacts > 0) {
+    c.problem = std::to_string(c.opposite_contacts) + " edges between patches of opposite faces";
+    return c;
+  }
+
+  // Vertex by vertex: interior, on one border, or a corner of three patches in the cube's order.
+  std::array<std::uint32_t, 8> corners;
+  corners.fill(Triangle_surface::none);
+  std::vector<std::uint8_t> around, changes;
+  for(std::uint32_t v = 0; v < s.points.size(); ++v) {
+    labels_around(s, label, v, around);
+    changes.clear();
+    for(std::size_t i = 0; i < around.size(); ++i)
+      if(around[i] != around[(i + 1) % around.size()]) changes.push_back(around[(i + 1) % around.size()]);
+    std::vector<std::uint8_t> distinct = changes;
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    if(changes.empty() || (changes.size() == 2 && distinct.size() == 2)) continue;
+    if(changes.size() != 3 || distinct.size() != 3) {
+      ++c.bad_vertices;
+      continue;
+    }
+    ++c.corner_vertices;
+    const int corner = corner_of_faces(changes[0], changes[1], changes[2]);
+    const std::array<int, 3> expected = corner_faces(corner);
+    const int first = int(std::find(expected.begin(), expected.end(), changes[0]) - expected.begin());
+    const bool same_order = expected[(first + 1) % 3] == changes[1];
+    if(!same_order || corners[corner] != Triangle_surface::none) {
+      ++c.bad_vertices;
+      continue;
+    }
+    corners[corner] = v;
+  }
+  if(c.bad_vertices > 0 || c.corner_vertices != 8) {
+    c.problem = std::to_string(c.corner_vertices) + " vertices where three patches meet (8 are needed), " +
+                std::to_string(c.bad_vertices) + " vertices where four or more meet, a patch is pinched, or the "
+                "cube's order is broken";
+    return c;
+  }
+
+  // Each cube edge is one path of border edges between its two corners.
+  std::array<std::vector<std::uint32_t>, 12> borders;
+  const auto& cube = cube_edges();
+  for(int k = 0; k < 12; ++k) {
+    const int f = cube[k].face[0], g = cube[k].face[1];
+    const std::size_t expected = edges_between[std::min(f, g)][std::max(f, g)];
+    std::vector<std::uint32_t>& path = borders[k];
+    path.push_back(corners[cube[k].corner[0]]);
+    std::uint32_t previous = Triangle_surface::none;
+    while(path.back() != corners[cube[k].corner[1]] && path.size() <= expected + 1) {
+      const std::uint32_t v = path.back(), start = s.out_halfedge[v];
+      std::uint32_t h = start, next = Triangle_surface::none;
+      do {
+        const std::uint8_t a = label[Triangle_surface::face(h)], b = label[Triangle_surface::face(s.opposite[h])];
+        if(((a == f && b == g) || (a == g && b == f)) && s.target(h) != previous) next = s.target(h);
+        h = s.next_around_source(h);
+      } while(h != start && next == Triangle_surface::none);
+      if(next == Triangle_surface::none) break;
+      previous = v;
+      path.push_back(next);
+    }
+    if(expected == 0 || path.back() != corners[cube[k].corner[1]] || path.size() != expected + 1) {
+      c.problem = "the border between patches " + std::to_string(f) + " and " + std::to_string(g) +
+                  " is not one path between their two corners";
+      return c;
+    }
+  }
+  c.compatible = true;
+  if(out) {
+    out->corners = corners;
+    out->borders = borders;
+  }
+  return c;
+}
+
+namespace internal {
+
+// Splits every interior edge of a patch whose two ends lie on the same side of that patch: such an
+// edge would be mapped onto the side of the square, and its triangles flattened. Returns the count.
+inline std::size_t split_dividing_edges(Triangle_surface& s, std::vector<std::uint8_t>& label,
+                                        const std::array<std::vector<std::uint32_t>, 12>& borders)
+{
+  std::vector<std::uint16_t> sides(s.points.size(), 0); // bit k: on the border path of cube edge k
+  for(int k = 0; k < 12; ++k)
+    for(std::uint32_t v : borders[k]) sides[v] |= std::uint16_t(1u << k);
+  const auto& cube = cube_edges();
+  std::size_t split = 0;
+  for(bool more = true; more;) {
+    // A round splits dividing edges that share no triangle, then rebuilds the adjacency.
+    more = false;
+    std::vector<char> touched(s.triangles.size(), 0);
+    const std::size_t halfedges = 3 * s.triangles.size();
+    for(std::uint32_t h = 0; h < halfedges; ++h) {
+      const std::uint32_t o = s.opposite[h];
+      const std::uint32_t f = Triangle_surface::face(h), g = Triangle_surface::face(o);
+      const std::uint8_t patch = label[f];
+      if(h > o || patch != label[g]) continue;
+      const std::uint32_t u = s.source(h), w = s.target(h);
+      const std::uint16_t common = sides[u] & sides[w];
+      bool dividing = false;
+      for(int k = 0; k < 12 && !dividing; ++k)
+        dividing = (common >> k & 1) && (cube[k].face[0] == patch || cube[k].face[1] == patch);
+      if(!dividing) continue;
+      if(touched[f] || touched[g]) {
+        more = true;
+        continue;
+      }
+      touched[f] = touched[g] = 1;
+      const std::uint32_t x = s.target(Triangle_surface::next(h)), y = s.target(Triangle_surface::next(o));
+      const std::uint32_t m = static_cast<std::uint32_t>(s.points.size());
+      s.points.push_back(0.5 * (s.points[u] + s.points[w]));
+      sides.push_back(0);
+      s.triangles[f] = {u, m, x};
+      s.triangles[g] = {w, m, y};
+      s.triangles.push_back({m, w, x});
+      s.triangles.push_back({m, u, y});
+      label.push_back(patch);
+      label.push_back(patch);
+      ++split;
+    }
+    s.build_adjacency();
+  }
+  return split;
+}
+
+// Re-routes each border as the shortest edge path between its two corners through the inside of
+// the union of its two patches, then gives each side of it to the patch whose other borders it
+// touches: the projected cube edges zigzag over the triangles, and a border that turns back on
+// itself folds the tetrahedra along that cube edge. Returns the number of triangles moved.
+inline std::size_t straighten_borders(const Triangle_surface& s, std::vector<std::uint8_t>& label,
+                                      const std::array<std::vector<std::uint32_t>, 12>& borders)
+{
+  const auto& cube = cube_edges();
+  const std::uint32_t none = Triangle_surface::none;
+  std::size_t moved = 0;
+  std::vector<double> distance(s.points.size());
+  std::vector<std::uint32_t> from(s.points.size());
+  std::vector<char> inside(s.points.size()), cut(3 * s.triangles.size());
+  std::vector<std::uint8_t> side(s.triangles.size());
+  for(int k = 0; k < 12; ++k) {
+    const std::uint8_t f = static_cast<std::uint8_t>(cube[k].face[0]), g = static_cast<std::uint8_t>(cube[k].face[1]);
+    const std::uint32_t c0 = borders[k].front(), c1 = borders[k].back();
+    auto in_region = [&](std::uint32_t face) { return label[face] == f || label[face] == g; };
+    for(std::uint32_t v = 0; v < s.points.size(); ++v) {
+      bool all = true;
+      const std::uint32_t start = s.out_halfedge[v];
+      std::uint32_t h = start;
+      do {
+        all = all && in_region(Triangle_surface::face(h));
+        h = s.next_around_source(h);
+      } while(h != start && all);
+      inside[v] = all;
+    }
+    // Dijkstra from c0 to c1 through vertices inside the region.
+    std::fill(distance.begin(), distance.end(), INFINITY);
+    std::fill(from.begin(), from.end(), none);
+    using Entry = std::pair<double, std::uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    distance[c0] = 0;
+    queue.push({0., c0});
+    while(!queue.empty()) {
+      const auto [d, u] = queue.top();
+      queue.pop();
+      if(d > distance[u] || u == c1) continue;
+      const std::uint32_t start = s.out_halfedge[u];
+      std::uint32_t h = start;
+      do {
+        const std::uint32_t w = s.target(h);
+        if((inside[w] || w == c1) && in_region(Triangle_surface::face(h)) &&
+           in_region(Triangle_surface::face(s.opposite[h]))) {
+          const double dw = d + norm(s.points[w] - s.points[u]);
+          if(dw < distance[w]) {
+            distance[w] = dw;
+            from[w] = h;
+            queue.push({dw, w});
+          }
+        }
+        h = s.next_around_source(h);
+      } while(h != start);
+    }
+    if(from[c1] == none) continue;
+    std::fill(cut.begin(), cut.end(), 0);
+    for(std::uint32_t v = c1; v != c0; v = s.source(from[v])) cut[from[v]] = cut[s.opposite[from[v]]] = 1;
+    // Flood f's side from the region's triangles along f's other borders, without crossing the path.
+    std::fill(side.begin(), side.end(), 0);
+    std::vector<std::uint32_t> stack;
+    for(std::uint32_t h = 0; h < cut.size(); ++h) {
+      const std::uint32_t t = Triangle_surface::face(h);
+      if(label[t] == f && !in_region(Triangle_surface::face(s.opposite[h])) && !side[t]) {
+        side[t] = f;
+        stack.push_back(t);
+      }
+    }
+    bool crossed = false;
+    while(!stack.empty() && !crossed) {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      for(int i = 0; i < 3; ++i) {
+        const std::uint32_t h = 3 * t + i, n = Triangle_surface::face(s.opposite[h]);
+        if(cut[h] || side[n] || !in_region(n)) continue;
+        // Reaching a triangle along g's other borders means the path does not separate the sides.
+        for(int j = 0; j < 3; ++j)
+          if(label[n] == g && !in_region(Triangle_surface::face(s.opposite[3 * n + j]))) crossed = true;
+        side[n] = f;
+        stack.push_back(n);
+      }
+    }
+    if(crossed) continue;
+    for(std::uint32_t t = 0; t < s.triangles.size(); ++t) {
+      if(!in_region(t)) continue;
+      const std::uint8_t l = side[t] ? f : g;
+      if(l != label[t]) {
+        label[t] = l;
+        ++moved;
+      }
+    }
+  }
+  return moved;
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Ref
+/// Splits the closed genus-zero triangle surface (`points`, outward `triangles`) into six patches
+/// compatible with the cube. The surface is flowed to a sphere by conformalized mean curvature flow;
+/// the cube, centred on the sphere, labels each triangle by central projection; rotations of the cube
+/// are tried from the best balanced (areas of the patches on the input) until one gives a compatible
+/// partition after the repairs (label smoothing, merging of islands). Dividing edges are then split.
+template <class PointRange, class TriangleRange>
+Partition_report partition_surface(const PointRange& points, const TriangleRange& triangles, Surface_partition& out,
+                                   const Partition_options& options = Partition_options())
+{
+  using namespace internal;
+  using Clock = std::chrono::steady_clock;
+  Partition_report report;
+  Triangle_surface s;
+  for(const auto& p : points) s.points.push_back({double(p[0]), double(p[1]), double(p[2])});
+  for(const auto& t : triangles)
+    s.triangles.push_back({std::uint32_t(t[0]), std::uint32_t(t[1]), std::uint32_t(t[2])});
+  report.input_triangles = s.triangles.size();
+  if(!s.build_adjacency()) {
+    report.status = Error_code::PARTITION_FAILED;
+    report.message = "the surface is not a closed oriented manifold";
+    return report;
+  }
+  while(s.triangles.size() < options.minimum_triangles) {
+    subdivide(s);
+    ++report.subdivisions;
+  }
+
+  const auto t0 = Clock::now();
+  const Conformal_flow flow = conformal_flow_to_sphere(s, options.max_flow_steps, options.flow_time_step);
+  report.flow_steps = flow.steps;
+  report.star_shaped = flow.star_shaped;
+  report.roundness = flow.roundness;
+  const auto t1 = Clock::now();
+  report.seconds_flow = std::chrono::duration<double>(t1 - t0).count();
+
+  std::vector<Vec3> direction(s.triangles.size());
+  std::vector<double> area(s.triangles.size());
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+    const auto& t = s.triangles[f];
+    direction[f] = flow.positions[t[0]] + flow.positions[t[1]] + flow.positions[t[2]];
+    area[f] = s.area(f);
+  }
+
+  // Rotations of the cube: the given axes, then turned about directions spread over the sphere.
+  std::vector<std::array<Vec3, 3>> rotations{options.axes};
+  const double golden = 3.14159265358979323846 * (3. - std::sqrt(5.));
+  for(int i = 1; i < options.rotation_candidates; ++i) {
+    const double z = 1. - 2. * (i + 0.5) / options.rotation_candidates, r = std::sqrt(1. - z * z);
+    const Vec3 k{r * std::cos(golden * i), r * std::sin(golden * i), z};
+    const double angle = (15. + 30. * (i % 3)) * 3.14159265358979323846 / 180.;
+    std::array<Vec3, 3> axes;
+    for(int a = 0; a < 3; ++a) { // Rodrigues' rotation of each axis about k
+      const Vec3& v = options.axes[a];
+      axes[a] = std::cos(angle) * v + std::sin(angle) * cross(k, v) + ((1 - std::cos(angle)) * dot(k, v)) * k;
+    }
+    rotations.push_back(axes);
+  }
+  auto labels_for = [&](const std::array<Vec3, 3>& axes) {
+    std::vector<std::uint8_t> label(s.triangles.size());
+    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = label_of_direction(axes, direction[f]);
+    return label;
+  };
+  auto balance_of = [&](const std::vector<std::uint8_t>& label) {
+    std::array<double, 6> a{};
+    for(std::uint32_t f = 0; f < label.size(); ++f) a[label[f] - 1] += area[f];
+    return *std::min_element(a.begin(), a.end()) / *std::max_element(a.begin(), a.end());
+  };
+  std::vector<std::pair<double, int>> order;
+  for(int i = 0; i < int(rotations.size()); ++i) order.emplace_back(-balance_of(labels_for(rotations[i])), i);
+  std::stable_sort(order.begin(), order.end());
+
+  std::vector<std::uint8_t> label;
+  for(const auto& candidate : order) {
+    ++report.rotations_tried;
+    label = labels_for(rotations[candidate.second]);
+    std::size_t moved = smooth_labels(s, label, 2);
+    moved += merge_islands(s, area, label);
+    report.check = check_partition(s, label, &out);
+    if(report.check.compatible) {
+      // Straighter borders, kept only if the partition stays compatible.
+      std::vector<std::uint8_t> straight = label;
+      const std::size_t straightened = straighten_borders(s, straight, out.borders);
+      Surface_partition attempt;
+      const Partition_check check = check_partition(s, straight, &attempt);
+      if(check.compatible) {
+        label.swap(straight);
+        out.borders = attempt.borders;
+        out.corners = attempt.corners;
+        report.check = check;
+        moved += straightened;
+      }
+      report.relabelled_triangles = moved;
+      break;
+    }
+  }
+  report.seconds_labels = std::chrono::duration<double>(Clock::now() - t1).count();
+  if(!report.check.compatible) {
+    report.status = Error_code::PARTITION_FAILED;
+    report.message = "no compatible partition after " + std::to_string(report.rotations_tried) +
+                     " rotations of the cube; the last one failed because " + report.check.problem;
+    return report;
+  }
+
+  report.split_edges = split_dividing_edges(s, label, out.borders);
+  if(report.split_edges > 0) report.check = check_partition(s, label, &out);
+  area.resize(s.triangles.size());
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) area[f] = s.area(f);
+  report.balance = balance_of(label);
+  report.triangles = s.triangles.size();
+  out.points = s.points;
+  out.triangles = s.triangles;
+  out.patch = label;
+  report.message = "six patches compatible with the cube";
+  return report;
+}
+
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_SURFACE_PARTITION_H

@@ -1,0 +1,94 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Faces, corners and edges of the unit cube [0,1]^3 with the package's numbering:
+// face ids 1 = +X (x = 1), 2 = -X, 3 = +Y, 4 = -Y, 5 = +Z, 6 = -Z; corner c has coordinates
+// (c & 1, (c >> 1) & 1, (c >> 2) & 1).
+
+#ifndef CGAL_MECCANO_3_INTERNAL_CUBE_TOPOLOGY_H
+#define CGAL_MECCANO_3_INTERNAL_CUBE_TOPOLOGY_H
+
+#include <CGAL/Meccano_3/internal/vec3.h>
+
+#include <array>
+
+namespace CGAL {
+namespace Meccano_3 {
+namespace internal {
+
+inline int face_axis(int face) { return (face - 1) / 2; }
+inline int face_side(int face) { return face % 2; } // 1 for the face at coordinate 1
+inline int face_id(int axis, int side) { return 2 * axis + (side ? 1 : 2); }
+inline int opposite_face(int face) { return face % 2 ? face + 1 : face - 1; }
+inline bool faces_adjacent(int f, int g) { return face_axis(f) != face_axis(g); }
+
+inline Vec3 face_normal(int face)
+{
+  Vec3 n{0., 0., 0.};
+  n[face_axis(face)] = face_side(face) ? 1. : -1.;
+  return n;
+}
+
+inline Vec3 corner_point(int corner)
+{
+  return {double(corner & 1), double((corner >> 1) & 1), double((corner >> 2) & 1)};
+}
+
+// The three faces at a corner, ordered counter-clockwise seen from outside the cube.
+inline std::array<int, 3> corner_faces(int corner)
+{
+  std::array<int, 3> f{face_id(0, corner & 1), face_id(1, (corner >> 1) & 1), face_id(2, (corner >> 2) & 1)};
+  if(dot(cross(face_normal(f[0]), face_normal(f[1])), face_normal(f[2])) < 0) std::swap(f[1], f[2]);
+  return f;
+}
+
+// The corner where three mutually adjacent faces meet, or -1.
+inline int corner_of_faces(int a, int b, int c)
+{
+  int bits[3] = {-1, -1, -1};
+  for(int f : {a, b, c}) {
+    if(bits[face_axis(f)] != -1) return -1;
+    bits[face_axis(f)] = face_side(f);
+  }
+  return bits[0] | (bits[1] << 1) | (bits[2] << 2);
+}
+
+// The twelve edges as pairs of corners (the lower corner first) and the two faces they join.
+struct Cube_edge
+{
+  int corner[2];
+  int face[2];
+};
+
+inline const std::array<Cube_edge, 12>& cube_edges()
+{
+  static const std::array<Cube_edge, 12> edges = [] {
+    std::array<Cube_edge, 12> e{};
+    int k = 0;
+    for(int axis = 0; axis < 3; ++axis)
+      for(int c = 0; c < 8; ++c) {
+        if(c & (1 << axis)) continue;
+        const int d = c | (1 << axis);
+        const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+        e[k++] = {{c, d}, {face_id(a1, (c >> a1) & 1), face_id(a2, (c >> a2) & 1)}};
+      }
+    return e;
+  }();
+  return edges;
+}
+
+// The index of the edge joining two adjacent faces.
+inline int edge_of_faces(int f, int g)
+{
+  const auto& edges = cube_edges();
+  for(int k = 0; k < 12; ++k)
+    if((edges[k].face[0] == f && edges[k].face[1] == g) || (edges[k].face[0] == g && edges[k].face[1] == f))
+      return k;
+  return -1;
+}
+
+} // namespace internal
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif

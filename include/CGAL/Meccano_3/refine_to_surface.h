@@ -1,0 +1,475 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Surface-driven refinement of the nested mesh of the meccano: bisect, level after level, every
+// tetrahedron with a boundary face whose image by phi does not approximate the surface within the
+// tolerance.
+
+#ifndef CGAL_MECCANO_3_REFINE_TO_SURFACE_H
+#define CGAL_MECCANO_3_REFINE_TO_SURFACE_H
+
+#include <CGAL/Meccano_3/Cube_surface_map.h>
+#include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/Nested_tetrahedral_mesh.h>
+#include <CGAL/Meccano_3/internal/cube_topology.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Meccano_3 {
+
+/// \ingroup PkgMeccano3Ref
+/// How the approximation of the surface by the image of a boundary face F is measured.
+enum class Surface_error
+{
+  /// The distance from each surface vertex p whose cube point lies in F to the triangle phi(F) (the
+  /// images of F's vertices), and at F's edge midpoints m the distance from phi(m) to the plane of
+  /// phi(F) at the middle of the image edge: how far apart the surface and the mapped boundary are,
+  /// which is what the Hausdorff distance sees.
+  GEOMETRIC,
+  /// The reference definition: |p - L_F(phi^-1(p))| where L_F interpolates phi linearly on F, and
+  /// |phi(m) - L_F(m)| at F's edge midpoints. It also bounds the tangential error of the
+  /// parametrization, so it refines more.
+  PARAMETRIC
+};
+
+/// \ingroup PkgMeccano3Ref
+/// Options of `refine_to_surface()`.
+struct Surface_refinement_options
+{
+  double tolerance = 0.;            ///< absolute, in the surface's units (required, > 0)
+  Surface_error measure = Surface_error::GEOMETRIC;
+  int max_level = 120;              ///< no tetrahedron is bisected beyond this level (40 halvings)
+  /// Largest edge length of a tetrahedron in the meccano's coordinates (the unit cube); refined
+  /// after the surface criterion holds. Infinity: no limit.
+  double max_edge_length = std::numeric_limits<double>::infinity();
+  /// Largest level difference between tetrahedra sharing a face (0: no limit; the nested mesh is
+  /// graded by construction, see the report's `max_level_jump`).
+  int max_level_jump = 0;
+  /// Bisects the tetrahedra that alone fill the right angle of the cube along one of its edges (two
+  /// boundary faces sharing an edge): phi flattens that angle to about 180 degrees, which no vertex
+  /// motion can make valid; two tetrahedra around every such edge can.
+  bool split_cube_edge_wedges = true;
+  std::size_t max_tetrahedra = 50000000;
+};
+
+/// \ingroup PkgMeccano3Ref
+/// Figures of `refine_to_surface()`.
+struct Surface_refinement_report
+{
+  Error_code status = Error_code::SUCCESS;
+  std::string message;
+  int rounds = 0;              ///< marking rounds
+  int max_level = 0;           ///< of the leaves
+  std::size_t tetrahedra = 0, vertices = 0, boundary_faces = 0, boundary_vertices = 0;
+  std::size_t surface_points = 0; ///< surface vertices whose approximation was checked
+  double max_error = 0;        ///< largest distance |p - L_F(phi^-1(p))| over the final boundary faces
+  int max_level_jump = 0;      ///< largest level difference between face-adjacent leaves
+  double seconds = 0;
+};
+
+namespace internal {
+
+template <class K>
+class Surface_refiner
+{
+  using Mesh = Nested_tetrahedral_mesh;
+  using Index = Mesh::Index;
+  static constexpr Index none = Mesh::none;
+
+public:
+  Surface_refiner(Mesh& mesh, const Cube_surface_map<K>& map, const Surface_refinement_options& options)
+    : mesh_(mesh), map_(map), options_(options)
+  {}
+
+  Surface_refinement_report run()
+  {
+    const auto start = std::chrono::steady_clock::now();
+    Surface_refinement_report report;
+    locate_points();
+    report.surface_points = points_.size();
+    std::size_t new_from = 0; // elements with this index or more are new since the last round
+    for(;;) {
+      ++report.rounds;
+      const std::size_t end = mesh_.element_index_end();
+      descend_points();
+      const std::size_t marked = evaluate_faces(new_from);
+      new_from = end;
+      if(marked == 0) break;
+      if(mesh_.number_of_leaves() + 2 * marked > options_.max_tetrahedra) {
+        report.status = Error_code::REFINEMENT_LIMIT_REACHED;
+        report.message = "more than " + std::to_string(options_.max_tetrahedra) + " tetrahedra would be needed";
+        break;
+      }
+      mesh_.refine(marked_);
+    }
+    if(report.status == Error_code::SUCCESS) {
+      refine_interior();
+      if(options_.split_cube_edge_wedges) split_wedges();
+      if(options_.max_level_jump > 0) limit_level_jumps();
+      descend_points();
+      evaluate_faces(new_from);
+    }
+    measure(report);
+    if(report.status == Error_code::SUCCESS && report.max_error > options_.tolerance) {
+      report.status = Error_code::REFINEMENT_LIMIT_REACHED;
+      report.message = "the boundary is within " + std::to_string(report.max_error) + " of the surface at level " +
+                       std::to_string(options_.max_level) + ", more than the tolerance " +
+                       std::to_string(options_.tolerance);
+    }
+    if(report.status == Error_code::SUCCESS) report.message = "the boundary approximates the surface within the tolerance";
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  }
+
+private:
+  struct Located
+  {
+    Index element;
+    int face;
+  };
+
+  int cube_face_of_point(std::size_t i) const
+  {
+    // The patch of a triangle around the vertex tells the face; any of them on a cube edge.
+    return map_.patches()[incident_triangle_[i]];
+  }
+
+  // 2D coordinates of a cube point on face f.
+  static std::array<double, 2> on_face(int f, const std::array<double, 3>& c)
+  {
+    const int a = face_axis(f);
+    return {c[(a + 1) % 3], c[(a + 2) % 3]};
+  }
+
+  static double orient2(const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c)
+  {
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  }
+
+  std::array<Index, 3> face_vertices(Index e, int j) const
+  {
+    const auto& v = mesh_.element(e).vertices;
+    return {v[(j + 1) % 4], v[(j + 2) % 4], v[(j + 3) % 4]};
+  }
+
+  void locate_points()
+  {
+    const auto& tris = map_.triangles();
+    incident_triangle_.assign(map_.cube_points().size(), 0);
+    for(Index t = 0; t < tris.size(); ++t)
+      for(Index v : tris[t]) incident_triangle_[v] = t;
+    points_.resize(map_.cube_points().size());
+    for(std::size_t i = 0; i < points_.size(); ++i) {
+      const int f = cube_face_of_point(i);
+      const auto p = on_face(f, map_.cube_points()[i]);
+      double best = -INFINITY;
+      // Among the boundary faces of the six roots on face f, the one containing p (largest smallest
+      // barycentric coordinate); descend_points() takes it down to the leaves.
+      for(Index e = 0; e < 6; ++e)
+        for(int j = 0; j < 4; ++j) {
+          if(mesh_.boundary_face_id_of_element(e, j) != f) continue;
+          const auto v = face_vertices(e, j);
+          const auto a = on_face(f, mesh_.point(v[0])), b = on_face(f, mesh_.point(v[1])), c = on_face(f, mesh_.point(v[2]));
+          const double area = orient2(a, b, c);
+          const double score = std::min({orient2(p, b, c) / area, orient2(a, p, c) / area, orient2(a, b, p) / area});
+          if(score > best) {
+            best = score;
+            points_[i] = {e, j};
+          }
+        }
+    }
+  }
+
+  // Moves every point whose element was bisected down to the leaf whose boundary face contains it,
+  // following the face through the bisections (a face splits in two or goes whole to one child).
+  void descend_points()
+  {
+    for(std::size_t i = 0; i < points_.size(); ++i) {
+      Located& at = points_[i];
+      if(mesh_.is_leaf(at.element)) continue;
+      const int f = cube_face_of_point(i);
+      const auto p = on_face(f, map_.cube_points()[i]);
+      while(!mesh_.is_leaf(at.element)) {
+        const auto& el = mesh_.element(at.element);
+        const auto face = face_vertices(at.element, at.face);
+        const Index v0 = el.vertices[0], v1 = el.vertices[1], c0 = el.first_child;
+        const Index m = mesh_.element(c0).vertices[3];
+        const bool has0 = std::find(face.begin(), face.end(), v0) != face.end();
+        const bool has1 = std::find(face.begin(), face.end(), v1) != face.end();
+        std::array<Index, 3> child_face = face;
+        Index child;
+        if(has0 && has1) {
+          Index x = face[0];
+          for(Index v : face)
+            if(v != v0 && v != v1) x = v;
+          const auto pm = on_face(f, mesh_.point(m)), px = on_face(f, mesh_.point(x)), p0 = on_face(f, mesh_.point(v0));
+          const bool side0 = orient2(pm, px, p) * orient2(pm, px, p0) >= 0;
+          child = side0 ? c0 : c0 + 1;
+          child_face = {side0 ? v0 : v1, m, x};
+        } else {
+          child = has1 ? c0 + 1 : c0;
+        }
+        const auto& cv = mesh_.element(child).vertices;
+        int j = 0;
+        while(std::find(child_face.begin(), child_face.end(), cv[j]) != child_face.end()) ++j;
+        at = {child, j};
+      }
+    }
+  }
+
+  struct Image
+  {
+    internal::Vec3 point;
+    Index triangle = Cube_surface_map<K>::none; // of the map, containing the cube point: a hint nearby
+  };
+
+  // phi at a cube point of face f, by a short walk from the hint.
+  Image image(int f, const std::array<double, 3>& c, Index hint) const
+  {
+    std::array<double, 3> b;
+    const Index t = map_.locate(f, c, b, hint);
+    const auto& tri = map_.triangles()[t];
+    const auto& p = map_.surface_points();
+    return {b[0] * p[tri[0]] + b[1] * p[tri[1]] + b[2] * p[tri[2]], t};
+  }
+
+  // phi at the vertices of a face, computed once per vertex (from a known neighbour as hint).
+  void vertex_images(const std::array<Index, 3>& v, int f, const Image* out[3])
+  {
+    if(images_.size() < mesh_.vertex_index_end()) images_.resize(mesh_.vertex_index_end());
+    Index hint = Cube_surface_map<K>::none;
+    for(Index x : v)
+      if(images_[x].triangle != Cube_surface_map<K>::none) hint = images_[x].triangle;
+    for(int k = 0; k < 3; ++k) {
+      Image& image_k = images_[v[k]];
+      if(image_k.triangle == Cube_surface_map<K>::none) {
+        image_k = image(f, mesh_.point(v[k]), hint);
+        hint = image_k.triangle;
+      }
+      out[k] = &image_k;
+    }
+  }
+
+  // The approximation error of boundary face j of leaf e (on cube face f) at the surface points
+  // [first, last) whose cube points lie in it, and at its edge midpoints.
+  double face_error(Index e, int j, int f, const std::size_t* first, const std::size_t* last)
+  {
+    using namespace internal;
+    const auto v = face_vertices(e, j);
+    const Image* image_of[3];
+    vertex_images(v, f, image_of);
+    const Vec3 q[3] = {image_of[0]->point, image_of[1]->point, image_of[2]->point};
+    const bool geometric = options_.measure == Surface_error::GEOMETRIC;
+    Vec3 normal = cross(q[1] - q[0], q[2] - q[0]);
+    const double length = norm(normal);
+    if(length > 0) normal = (1. / length) * normal;
+    double error = 0;
+    if(geometric) {
+      for(const std::size_t* it = first; it != last; ++it)
+        error = std::max(error, distance_to_triangle(map_.surface_points()[*it], q[0], q[1], q[2]));
+    } else {
+      const std::array<double, 2> a = on_face(f, mesh_.point(v[0])), b = on_face(f, mesh_.point(v[1])),
+                                  c = on_face(f, mesh_.point(v[2]));
+      const double area = orient2(a, b, c);
+      for(const std::size_t* it = first; it != last; ++it) {
+        const auto p = on_face(f, map_.cube_points()[*it]);
+        const double l0 = orient2(p, b, c) / area, l1 = orient2(a, p, c) / area, l2 = 1. - l0 - l1;
+        error = std::max(error, norm(map_.surface_points()[*it] - (l0 * q[0] + l1 * q[1] + l2 * q[2])));
+      }
+    }
+    for(int k = 0; k < 3; ++k) {
+      const auto& x = mesh_.point(v[k]);
+      const auto& y = mesh_.point(v[(k + 1) % 3]);
+      const std::array<double, 3> mid{(x[0] + y[0]) / 2, (x[1] + y[1]) / 2, (x[2] + y[2]) / 2};
+      const Vec3 gap = image(f, mid, image_of[k]->triangle).point - 0.5 * (q[k] + q[(k + 1) % 3]);
+      error = std::max(error, geometric && length > 0 ? std::abs(dot(gap, normal)) : norm(gap));
+    }
+    return error;
+  }
+
+  static double distance_to_triangle(const internal::Vec3& p, const internal::Vec3& a, const internal::Vec3& b,
+                                     const internal::Vec3& c)
+  {
+    using namespace internal;
+    // Ericson, Real-Time Collision Detection, 5.1.5: the closest point by Voronoi regions.
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+    if(d1 <= 0 && d2 <= 0) return norm(ap);
+    const Vec3 bp = p - b;
+    const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+    if(d3 >= 0 && d4 <= d3) return norm(bp);
+    const double vc = d1 * d4 - d3 * d2;
+    if(vc <= 0 && d1 >= 0 && d3 <= 0) return norm(p - (a + (d1 / (d1 - d3)) * ab));
+    const Vec3 cp = p - c;
+    const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+    if(d6 >= 0 && d5 <= d6) return norm(cp);
+    const double vb = d5 * d2 - d1 * d6;
+    if(vb <= 0 && d2 >= 0 && d6 <= 0) return norm(p - (a + (d2 / (d2 - d6)) * ac));
+    const double va = d3 * d6 - d5 * d4;
+    if(va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+      return norm(p - (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b)));
+    const double denominator = 1. / (va + vb + vc);
+    return norm(p - (a + (vb * denominator) * ab + (vc * denominator) * ac));
+  }
+
+  // Measures the boundary faces of the leaves of index >= new_from (the new ones: the others are
+  // unchanged) and lists in marked_ those with a face out of tolerance. Returns the count.
+  std::size_t evaluate_faces(std::size_t new_from)
+  {
+    // Group the points of the new faces by face: counting sort on (element - new_from, face).
+    const std::size_t range = 4 * (mesh_.element_index_end() - new_from);
+    bucket_.assign(range + 1, 0);
+    for(const Located& at : points_)
+      if(at.element >= new_from) ++bucket_[4 * (at.element - new_from) + at.face + 1];
+    for(std::size_t k = 1; k <= range; ++k) bucket_[k] += bucket_[k - 1];
+    order_.resize(bucket_[range]);
+    std::vector<std::size_t> fill(bucket_.begin(), bucket_.end() - 1);
+    for(std::size_t i = 0; i < points_.size(); ++i)
+      if(points_[i].element >= new_from) order_[fill[4 * (points_[i].element - new_from) + points_[i].face]++] = i;
+    if(error_.size() < mesh_.element_index_end()) error_.resize(mesh_.element_index_end(), 0.f);
+    marked_.clear();
+    for(Index e = static_cast<Index>(new_from); e < mesh_.element_index_end(); ++e) {
+      if(!mesh_.is_leaf(e)) continue;
+      double error = 0;
+      for(int j = 0; j < 4; ++j) {
+        const int f = mesh_.boundary_face_id(e, j);
+        const std::size_t key = 4 * (e - new_from) + j;
+        if(f != 0) error = std::max(error, face_error(e, j, f, order_.data() + bucket_[key], order_.data() + bucket_[key + 1]));
+      }
+      error_[e] = static_cast<float>(error);
+      if(error > options_.tolerance && mesh_.element(e).level < options_.max_level) marked_.push_back(e);
+    }
+    return marked_.size();
+  }
+
+  double longest_edge(Index e) const
+  {
+    const auto& v = mesh_.element(e).vertices;
+    double longest = 0;
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j) {
+        const auto &a = mesh_.point(v[i]), &b = mesh_.point(v[j]);
+        longest = std::max(longest, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                              (a[2] - b[2]) * (a[2] - b[2])));
+      }
+    return longest;
+  }
+
+  void refine_interior()
+  {
+    if(!(options_.max_edge_length < std::numeric_limits<double>::infinity())) return;
+    for(;;) {
+      std::size_t marked = 0;
+      mesh_.for_each_leaf([&](Index e) {
+        if(longest_edge(e) > options_.max_edge_length) {
+          mesh_.set_mark(e, 1);
+          ++marked;
+        }
+      });
+      if(marked == 0) return;
+      mesh_.refine_marked();
+    }
+  }
+
+  // Does leaf e have two boundary faces (which then share an edge on a cube edge)?
+  bool is_wedge(Index e) const
+  {
+    int boundary = 0;
+    for(int j = 0; j < 4; ++j) boundary += mesh_.boundary_face_id(e, j) != 0;
+    return boundary >= 2;
+  }
+
+  void split_wedges()
+  {
+    for(;;) {
+      marked_.clear();
+      mesh_.for_each_leaf([&](Index e) {
+        if(is_wedge(e)) marked_.push_back(e);
+      });
+      if(marked_.empty()) return;
+      mesh_.refine(marked_);
+    }
+  }
+
+  void limit_level_jumps()
+  {
+    for(;;) {
+      std::size_t marked = 0;
+      mesh_.for_each_leaf([&](Index e) {
+        const int level = mesh_.element(e).level;
+        for(Index n : mesh_.element(e).neighbors)
+          if(n != none && int(mesh_.element(n).level) - level > options_.max_level_jump) {
+            mesh_.set_mark(e, 1);
+            ++marked;
+            break;
+          }
+      });
+      if(marked == 0) return;
+      mesh_.refine_marked();
+    }
+  }
+
+  // The figures of the final mesh; every leaf's boundary error was measured when it appeared.
+  void measure(Surface_refinement_report& report)
+  {
+    std::vector<char> boundary_vertex(mesh_.vertex_index_end(), 0);
+    mesh_.for_each_leaf([&](Index e) {
+      const auto& el = mesh_.element(e);
+      report.max_level = std::max<int>(report.max_level, el.level);
+      for(Index n : el.neighbors)
+        if(n != none) report.max_level_jump = std::max(report.max_level_jump, std::abs(int(mesh_.element(n).level) - int(el.level)));
+      for(int j = 0; j < 4; ++j) {
+        if(mesh_.boundary_face_id(e, j) == 0) continue;
+        ++report.boundary_faces;
+        for(Index v : face_vertices(e, j)) boundary_vertex[v] = 1;
+        report.max_error = std::max(report.max_error, double(error_[e]));
+      }
+    });
+    report.tetrahedra = mesh_.number_of_leaves();
+    report.vertices = mesh_.number_of_vertices();
+    report.boundary_vertices = static_cast<std::size_t>(std::count(boundary_vertex.begin(), boundary_vertex.end(), 1));
+  }
+
+  Mesh& mesh_;
+  const Cube_surface_map<K>& map_;
+  const Surface_refinement_options& options_;
+  std::vector<Index> incident_triangle_;
+  std::vector<Located> points_;
+  std::vector<Image> images_; // per vertex of the nested mesh, once computed
+  std::vector<std::size_t> bucket_, order_;
+  std::vector<float> error_; // per element, its largest boundary face error when it was a new leaf
+  std::vector<Index> marked_;
+};
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Ref
+/// Refines `mesh` (the nested mesh of the unit cube) until the image by `map` of its boundary
+/// triangulation approximates the surface within `options.tolerance`, as measured by
+/// `options.measure` (see `Surface_error`): for every boundary face F, at every surface vertex whose
+/// cube point lies in F and at F's edge midpoints, so that faces with no vertex inside are judged too.
+/// Marking and bisection alternate, level after level; then the interior size and grading limits apply.
+template <class K>
+Surface_refinement_report refine_to_surface(Nested_tetrahedral_mesh& mesh, const Cube_surface_map<K>& map,
+                                            const Surface_refinement_options& options)
+{
+  if(!(options.tolerance > 0)) {
+    Surface_refinement_report report;
+    report.status = Error_code::INVALID_PARAMETER;
+    report.message = "the tolerance must be positive";
+    return report;
+  }
+  return internal::Surface_refiner<K>(mesh, map, options).run();
+}
+
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_REFINE_TO_SURFACE_H
