@@ -4,18 +4,27 @@
 // meccano_mesh_3: the command-line front end of the package.
 //   meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]
 //                  [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]
-//                  [--threads N] [--quiet] [--check]
+//                  [--patches OUT.ply] [--flattened OUT.off] [--threads N] [--quiet] [--check]
 // Exit status: 0 success, 2 usage error, 3 unreadable input, 4 input refused, 5 meshing failed.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Meccano_3/IO/medit.h>
+#include <CGAL/Meccano_3/IO/partition_files.h>
+#include <CGAL/Meccano_3/IO/report_json.h>
+#include <CGAL/Meccano_3/IO/vtu.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/meccano_mesh_3.h>
+
+#include <boost/unordered_map.hpp>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
 #endif
 
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -29,7 +38,7 @@ namespace M3 = CGAL::Meccano_3;
 
 struct Options
 {
-  std::string input, mesh_file, vtu_file, parametrization_file, stats_file;
+  std::string input, mesh_file, vtu_file, parametrization_file, stats_file, patches_file, flattened_file;
   std::optional<double> tolerance, relative_tolerance;
   int threads = 0;
   bool quiet = false, check = false;
@@ -38,7 +47,7 @@ struct Options
 const char* usage =
   "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]\n"
   "                      [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
-  "                      [--threads N] [--quiet] [--check]\n"
+  "                      [--patches OUT.ply] [--flattened OUT.off] [--threads N] [--quiet] [--check]\n"
   "  INPUT                  closed genus-zero surface (OFF, OBJ, STL, PLY, ...)\n"
   "  -o OUT.mesh            the tetrahedral mesh (Medit), boundary triangles referenced by cube face id\n"
   "  --vtu OUT.vtu          the mesh for ParaView, with per-cell quality and per-vertex cube point\n"
@@ -46,6 +55,8 @@ const char* usage =
   "  --tolerance ABS        surface approximation tolerance, in the input's units\n"
   "  --relative-tolerance R tolerance as a fraction of the bounding-box diagonal\n"
   "  --stats OUT.json       figures of every stage\n"
+  "  --patches OUT.ply      the surface partitioned into six patches (face property patch = cube face id)\n"
+  "  --flattened OUT.off    the partitioned surface with every vertex at its point on the unit cube\n"
   "  --threads N            number of threads (default: all cores)\n"
   "  --quiet                no progress lines\n"
   "  --check                only check the input and print the report\n";
@@ -78,10 +89,15 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
       return std::nullopt;
     } else if(a == "--check") o.check = true;
     else if(a == "--quiet") o.quiet = true;
-    else if(a == "-o" || a == "--vtu" || a == "--parametrization" || a == "--stats") {
+    else if(a == "-o" || a == "--vtu" || a == "--parametrization" || a == "--stats" || a == "--patches" ||
+            a == "--flattened") {
       if(!(v = value(i))) return std::nullopt;
-      (a == "-o" ? o.mesh_file : a == "--vtu" ? o.vtu_file : a == "--stats" ? o.stats_file
-                                                                             : o.parametrization_file) = v;
+      (a == "-o"                ? o.mesh_file
+       : a == "--vtu"           ? o.vtu_file
+       : a == "--stats"         ? o.stats_file
+       : a == "--patches"       ? o.patches_file
+       : a == "--flattened"     ? o.flattened_file
+                                : o.parametrization_file) = v;
     } else if(a == "--tolerance" || a == "--relative-tolerance") {
       if(!(v = value(i))) return std::nullopt;
       auto x = positive(v, a.c_str());
@@ -159,6 +175,92 @@ int main(int argc, char** argv)
     print_diagnosis(std::cout, o.input, diagnosis);
     return 0;
   }
-  std::cerr << "meccano_mesh_3: meshing is not available in this build yet; use --check\n";
-  return M3::exit_status(M3::Error_code::OUTPUT_FAILED);
+
+  // Meshing, with a progress line per stage.
+  using C3T3 = M3::Default_mesh_complex_3<K>::type;
+  C3T3 c3t3;
+  boost::unordered_map<C3T3::Vertex_handle, K::Point_3> cube_of;
+  M3::Cube_surface_map<K> map;
+  auto progress = [&](M3::Meccano_stage stage, const M3::Meccano_result& r) {
+    if(!o.quiet) std::fprintf(stderr, "  %-17s %7.3f s\n", M3::stage_name(stage), r.seconds_of(stage));
+  };
+  auto np = M3::parameters::parametrization_map(boost::make_assoc_property_map(cube_of))
+              .surface_map_output(&map)
+              .visitor(progress)
+              .relative_tolerance(o.relative_tolerance ? *o.relative_tolerance : 0.001)
+              .tolerance(o.tolerance ? *o.tolerance : 0.);
+  if(!o.quiet) std::fprintf(stderr, "meccano_mesh_3 %s\n", o.input.c_str());
+  const M3::Meccano_result result = CGAL::meccano_mesh_3(surface, c3t3, np);
+  if(!result.success()) {
+    std::cerr << "meccano_mesh_3: " << error_name(result.status) << ": " << result.message << "\n";
+    return M3::exit_status(result.status);
+  }
+
+  // The mesh as a soup (the C3T3's order), its parametrization, and the distance to the input.
+  M3::Tetrahedron_soup<K::Point_3> soup, cube;
+  boost::unordered_map<C3T3::Vertex_handle, std::uint32_t> index;
+  M3::c3t3_to_tetrahedron_soup(c3t3, soup, &index);
+  cube = soup;
+  for(const auto& [v, i] : index) cube.points[i] = cube_of.at(v);
+  const double hausdorff = M3::two_sided_Hausdorff_distance(soup.points, soup.boundary_triangles, surface, 20000);
+
+  bool written = true;
+  auto write = [&](const std::string& file, auto&& writer) {
+    if(file.empty()) return;
+    std::ofstream out(file, std::ios::binary);
+    written = written && out && writer(out);
+  };
+  write(o.mesh_file, [&](std::ostream& out) { return M3::IO::write_medit(out, soup); });
+  write(o.parametrization_file, [&](std::ostream& out) { return M3::IO::write_medit(out, cube); });
+  write(o.vtu_file, [&](std::ostream& out) {
+    M3::IO::Vtu_data quality{"mean_ratio", 1, {}}, cube_point{"cube_point", 3, {}}, dihedral{"min_dihedral_angle", 1, {}};
+    for(const auto& t : soup.tetrahedra) {
+      const auto &a = soup.points[t[0]], &b = soup.points[t[1]], &c = soup.points[t[2]], &d = soup.points[t[3]];
+      quality.values.push_back(M3::mean_ratio(a, b, c, d));
+      const auto angles = M3::dihedral_angles(a, b, c, d);
+      dihedral.values.push_back(*std::min_element(angles.begin(), angles.end()));
+    }
+    for(const auto& p : cube.points) cube_point.values.insert(cube_point.values.end(), {p.x(), p.y(), p.z()});
+    return M3::IO::write_vtu(out, soup, {quality, dihedral}, {cube_point});
+  });
+  write(o.patches_file, [&](std::ostream& out) {
+    return M3::IO::write_patches_ply(out, map.surface_points(), map.triangles(), map.patches());
+  });
+  write(o.flattened_file, [&](std::ostream& out) { return M3::IO::write_off(out, map.cube_points(), map.triangles()); });
+  write(o.stats_file, [&](std::ostream& out) {
+    M3::IO::Json_writer json(out);
+    json.begin_object().value("input", o.input);
+    M3::IO::write_json(json, "result", result);
+    json.value("hausdorff_distance", hausdorff)
+      .value("hausdorff_relative", hausdorff / result.bounding_box_diagonal)
+      .end_object();
+    return bool(out);
+  });
+  if(!written) {
+    std::cerr << "meccano_mesh_3: output_failed: could not write every output file\n";
+    return M3::exit_status(M3::Error_code::OUTPUT_FAILED);
+  }
+
+  if(!o.quiet) {
+    const M3::Mesh_quality& q = result.quality;
+    std::printf(
+      "%s: %zu tetrahedra, %zu vertices; %zu boundary triangles and %zu boundary vertices; %d bisection levels.\n"
+      "Inverted tetrahedra: %zu after mapping the boundary, %zu after relocating the inner vertices, %zu after "
+      "optimization (%d sweeps with the boundary fixed, %d sliding, %d repair rounds).\n"
+      "Mean ratio: min %.3f, mean %.3f; %zu below 0.1, %zu below 0.2, %zu below 0.3. Dihedral angles %.1f to %.1f degrees.\n"
+      "Tolerance %.4g (%.4g of the bounding-box diagonal); two-sided Hausdorff distance to the input %.4g (%.3g).\n"
+      "Seconds: check %.2f, placement %.2f, partition %.2f, face maps %.2f, refinement %.2f, mapping %.2f, "
+      "relocation %.2f, optimization %.2f, output %.2f; total %.2f.\n",
+      o.input.c_str(), result.tetrahedra, result.vertices, result.boundary_triangles, result.boundary_vertices,
+      result.levels, result.inverted_after_mapping, result.inverted_after_relocation, result.inverted_after_optimization,
+      result.untangling.sweeps, result.sliding.sweeps, result.repair_rounds, q.min_mean_ratio, q.mean_mean_ratio,
+      q.below_0_1, q.below_0_2, q.below_0_3, q.min_dihedral_angle, q.max_dihedral_angle, result.tolerance,
+      result.tolerance / result.bounding_box_diagonal, hausdorff, hausdorff / result.bounding_box_diagonal,
+      result.seconds_of(M3::Meccano_stage::INPUT_CHECK), result.seconds_of(M3::Meccano_stage::PLACEMENT),
+      result.seconds_of(M3::Meccano_stage::PARTITION), result.seconds_of(M3::Meccano_stage::FACE_MAPS),
+      result.seconds_of(M3::Meccano_stage::REFINEMENT), result.seconds_of(M3::Meccano_stage::BOUNDARY_MAPPING),
+      result.seconds_of(M3::Meccano_stage::RELOCATION), result.seconds_of(M3::Meccano_stage::OPTIMIZATION),
+      result.seconds_of(M3::Meccano_stage::OUTPUT), result.total_seconds);
+  }
+  return 0;
 }

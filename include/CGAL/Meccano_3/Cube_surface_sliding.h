@@ -22,7 +22,8 @@ namespace Meccano_3 {
 /// The sliding constraint of `untangle_and_smooth()` for a meccano mesh: a vertex inside a cube face
 /// moves in the face's two coordinates, a vertex on a cube edge along the edge, and stays on the
 /// surface through `Cube_surface_map::to_surface()`. The cube points of the vertices are updated as
-/// they move: they remain the mesh's volume parametrization.
+/// they move: they remain the mesh's volume parametrization, which a move never inverts (every
+/// tetrahedron around the vertex stays positively oriented in the cube).
 template <class K>
 class Cube_surface_sliding
 {
@@ -33,10 +34,23 @@ public:
   /// `cube_points[v]` is the point of vertex v on [0,1]^3; `vertex_face[v]` a cube face id it lies on
   /// (0 for inner vertices).
   Cube_surface_sliding(const Cube_surface_map<K>& map, std::vector<Point>& cube_points,
-                       const std::vector<std::uint8_t>& vertex_face)
-    : map_(map), cube_(cube_points), face_(vertex_face), triangle_(cube_points.size(), Cube_surface_map<K>::none),
-      pending_(cube_points.size())
-  {}
+                       const std::vector<std::uint8_t>& vertex_face,
+                       const std::vector<std::array<std::uint32_t, 4>>& tetrahedra)
+    : map_(map), cube_(cube_points), face_(vertex_face), tetrahedra_(tetrahedra),
+      triangle_(cube_points.size(), Cube_surface_map<K>::none), pending_(cube_points.size()),
+      star_begin_(cube_points.size() + 1, 0)
+  {
+    // The tetrahedra around each boundary vertex, to keep the parametrization valid.
+    for(const auto& t : tetrahedra)
+      for(std::uint32_t v : t)
+        if(face_[v]) ++star_begin_[v + 1];
+    for(std::size_t v = 0; v < cube_.size(); ++v) star_begin_[v + 1] += star_begin_[v];
+    star_.resize(star_begin_.back());
+    std::vector<std::size_t> fill(star_begin_.begin(), star_begin_.end() - 1);
+    for(std::uint32_t t = 0; t < tetrahedra.size(); ++t)
+      for(std::uint32_t v : tetrahedra[t])
+        if(face_[v]) star_[fill[v]++] = t;
+  }
 
   /// The freedom of each vertex for `untangle_and_smooth()`: inner vertices FREE, vertices inside a
   /// face or on an edge SLIDING, the eight corners FIXED.
@@ -94,6 +108,14 @@ public:
     const double margin = 1e-12;
     for(int a = 0; a < 3; ++a)
       if(c[a] != cube_[v][a] && !(c[a] > margin && c[a] < 1. - margin)) return false;
+    for(std::size_t k = star_begin_[v]; k < star_begin_[v + 1]; ++k) {
+      const auto& t = tetrahedra_[star_[k]];
+      const Point& p0 = t[0] == v ? c : cube_[t[0]];
+      const Point& p1 = t[1] == v ? c : cube_[t[1]];
+      const Point& p2 = t[2] == v ? c : cube_[t[2]];
+      const Point& p3 = t[3] == v ? c : cube_[t[3]];
+      if(!(dot(p1 - p0, cross(p2 - p0, p3 - p0)) > 0)) return false;
+    }
     std::array<double, 3> bary;
     const Index t = map_.locate(f, c, bary, triangle_[v]);
     const auto& tri = map_.triangles()[t];
@@ -128,8 +150,11 @@ private:
   const Cube_surface_map<K>& map_;
   std::vector<Point>& cube_;
   const std::vector<std::uint8_t>& face_;
+  const std::vector<std::array<std::uint32_t, 4>>& tetrahedra_;
   std::vector<Index> triangle_;
   std::vector<std::pair<Point, Index>> pending_;
+  std::vector<std::size_t> star_begin_;
+  std::vector<std::uint32_t> star_;
 };
 
 } // namespace Meccano_3

@@ -97,12 +97,14 @@ std::array<Vec3, 3> principal_axes(const TriangleMesh& tm, VPM vpm)
 } // namespace internal
 
 /// \ingroup PkgMeccano3Ref
-/// Places a cube in the closed surface `tm`: its centre is the sampled inside point farthest from the
-/// surface (a grid over the bounding box, then two finer grids around the best point), its size that of
-/// the largest cube with that centre whose circumscribed sphere is inside, its axes the solid's
-/// principal axes when `principal_axes` is true and the coordinate axes otherwise.
+/// Places a cube in the closed surface `tm`: its centre is `center` when given, otherwise the sampled
+/// inside point farthest from the surface (a grid over the bounding box, then two finer grids around
+/// the best point); its size that of the largest cube with that centre whose circumscribed sphere is
+/// inside; its axes the solid's principal axes when `principal_axes` is true and the coordinate axes
+/// otherwise. A centre outside the solid gives a size of 0.
 template <class K, class TriangleMesh>
-Meccano_placement place_meccano(const TriangleMesh& tm, bool principal_axes = true, int grid = 12)
+Meccano_placement place_meccano(const TriangleMesh& tm, bool principal_axes = true,
+                                const std::array<double, 3>* center = nullptr, int grid = 12)
 {
   using Point = typename K::Point_3;
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
@@ -125,11 +127,17 @@ Meccano_placement place_meccano(const TriangleMesh& tm, bool principal_axes = tr
   };
   const double step[3] = {(box.xmax() - box.xmin()) / grid, (box.ymax() - box.ymin()) / grid,
                           (box.zmax() - box.zmin()) / grid};
+  if(center) {
+    consider((*center)[0], (*center)[1], (*center)[2]);
+    placement.center = *center;
+    grid = 0; // no search
+  }
   for(int i = 0; i < grid; ++i)
     for(int j = 0; j < grid; ++j)
       for(int k = 0; k < grid; ++k)
         consider(box.xmin() + (i + 0.5) * step[0], box.ymin() + (j + 0.5) * step[1], box.zmin() + (k + 0.5) * step[2]);
   for(double scale : {1. / 3., 1. / 9.}) {
+    if(center) break;
     const auto c = placement.center;
     for(int i = -3; i <= 3; ++i)
       for(int j = -3; j <= 3; ++j)

@@ -135,6 +135,7 @@ public:
     std::vector<std::uint8_t> boundary_patches;          ///< cube face id of each boundary triangle
     std::vector<std::uint8_t> vertex_face;               ///< a cube face id the vertex lies on, 0 inside
     std::vector<Index> nested_vertex;                    ///< the vertex's index in the nested mesh
+    std::vector<Index> elements;                         ///< the leaf of each tetrahedron
   };
 
   Leaf_mesh leaf_mesh() const
@@ -156,6 +157,7 @@ public:
     for_each_leaf([&](Index e) {
       const std::array<Index, 4> v = positively_oriented(e);
       m.tetrahedra.push_back({index[v[0]], index[v[1]], index[v[2]], index[v[3]]});
+      m.elements.push_back(e);
       for(int j = 0; j < 4; ++j) {
         // The local face of the stored order opposite v[j]: v[2] and v[3] swap when negative.
         const int stored = (elements_[e].flags & negative_flag) && j >= 2 ? 5 - j : j;
@@ -170,6 +172,16 @@ public:
       }
     });
     return m;
+  }
+  /// The refinement edge whose bisection created each vertex ({none, none} for the box's corners
+  /// and for free slots): the nested structure in the vertices.
+  std::vector<std::array<Index, 2>> vertex_parents() const
+  {
+    std::vector<std::array<Index, 2>> parents(points_.size(), {none, none});
+    for(Index e = 0; e < elements_.size(); ++e)
+      if(!is_free(e) && elements_[e].first_child != none)
+        parents[elements_[elements_[e].first_child].vertices[3]] = {elements_[e].vertices[0], elements_[e].vertices[1]};
+    return parents;
   }
   /// @}
 

@@ -8,7 +8,6 @@
 #ifndef CGAL_MECCANO_3_TETRAHEDRON_SOUP_H
 #define CGAL_MECCANO_3_TETRAHEDRON_SOUP_H
 
-#include <CGAL/Mesh_3/tet_soup_to_c3t3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polyhedral_mesh_domain_3.h>
@@ -18,8 +17,8 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cstdint>
-#include <map>
 #include <vector>
 
 namespace CGAL {
@@ -101,47 +100,121 @@ std::vector<std::array<std::uint32_t, 3>> boundary_faces(const TetrahedronRange&
 /// \ingroup PkgMeccano3Ref
 /// Fills `c3t3` with the tetrahedra of `soup`, every cell in subdomain 1 and every boundary facet in
 /// the complex with its patch id. The triangulation is valid combinatorially (it is not Delaunay:
-/// never give it to Mesh_3's optimizers). Returns false, leaving `c3t3` empty, when the soup is not
-/// a conforming mesh with a closed manifold boundary.
+/// never give it to Mesh_3's optimizers): its data structure is built directly as CGAL's tet-soup
+/// builder (`CGAL::build_triangulation()`) does, with one infinite cell on each boundary facet, but
+/// matching faces in sorted arrays, which is deterministic and several times faster. Returns false,
+/// leaving `c3t3` empty, when the soup is not a conforming mesh with a closed manifold boundary.
+/// `vertex_handles` (optional) receives the vertex of each point.
 template <class Point_3, class C3T3>
-bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3)
+bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3,
+                              std::vector<typename C3T3::Vertex_handle>* vertex_handles = nullptr)
 {
   using Tr = typename C3T3::Triangulation;
+  using Vertex_handle = typename Tr::Vertex_handle;
+  using Cell_handle = typename Tr::Cell_handle;
   using Patch = typename Tr::Cell::Surface_patch_index;
   c3t3.clear();
   if(soup.points.empty() || soup.tetrahedra.empty()) return false;
+  Tr& tr = c3t3.triangulation();
+  auto& tds = tr.tds();
+  tds.clear();
 
-  std::vector<typename Tr::Point> points;
-  points.reserve(soup.points.size());
-  for(const Point_3& p : soup.points) points.emplace_back(p);
-  std::vector<std::array<int, 5>> cells;
-  cells.reserve(soup.tetrahedra.size());
-  for(const auto& t : soup.tetrahedra)
-    cells.push_back({int(t[0]), int(t[1]), int(t[2]), int(t[3]), 1});
-  std::map<std::array<int, 3>, Patch> facets;
-  for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
-    // The builder looks facets up with their smallest index first, in either orientation.
-    std::array<int, 3> f{int(soup.boundary_triangles[i][0]), int(soup.boundary_triangles[i][1]),
-                         int(soup.boundary_triangles[i][2])};
-    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
-    facets[f] = Patch(i < soup.boundary_patches.size() ? soup.boundary_patches[i] : 0);
+  std::vector<Vertex_handle> handles(soup.points.size());
+  tr.set_infinite_vertex(tds.create_vertex());
+  for(std::size_t i = 0; i < soup.points.size(); ++i) {
+    handles[i] = tds.create_vertex();
+    handles[i]->set_point(typename Tr::Point(soup.points[i]));
+    handles[i]->set_dimension(3);
+  }
+  std::vector<Cell_handle> cells(soup.tetrahedra.size());
+  for(std::size_t t = 0; t < soup.tetrahedra.size(); ++t) {
+    const auto& v = soup.tetrahedra[t];
+    cells[t] = tds.create_cell(handles[v[0]], handles[v[1]], handles[v[2]], handles[v[3]]);
+    cells[t]->set_subdomain_index(1);
+    for(std::uint32_t x : v)
+      if(handles[x]->cell() == Cell_handle()) handles[x]->set_cell(cells[t]);
   }
 
-  std::vector<typename Tr::Vertex_handle> handles;
-  Tr& tr = c3t3.triangulation();
-  const bool built = CGAL::build_triangulation<Tr, true>(tr, points, cells, facets, handles) &&
-                     tr.tds().is_valid(false);
-  if(!built) {
+  // Faces of the tetrahedra, matched in pairs; the single ones are the boundary.
+  struct Face_use { std::array<std::uint32_t, 3> key; std::uint32_t tet; int face; };
+  std::vector<Face_use> uses;
+  uses.reserve(4 * soup.tetrahedra.size());
+  for(std::uint32_t t = 0; t < soup.tetrahedra.size(); ++t)
+    for(int i = 0; i < 4; ++i) {
+      std::array<std::uint32_t, 3> key{soup.tetrahedra[t][(i + 1) % 4], soup.tetrahedra[t][(i + 2) % 4],
+                                       soup.tetrahedra[t][(i + 3) % 4]};
+      std::sort(key.begin(), key.end());
+      uses.push_back({key, t, i});
+    }
+  std::sort(uses.begin(), uses.end(), [](const Face_use& a, const Face_use& b) {
+    return a.key != b.key ? a.key < b.key : (a.tet != b.tet ? a.tet < b.tet : a.face < b.face);
+  });
+  // Patch ids of the boundary triangles, by sorted vertex triple.
+  std::vector<std::pair<std::array<std::uint32_t, 3>, int>> patches;
+  for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
+    std::array<std::uint32_t, 3> key = soup.boundary_triangles[i];
+    std::sort(key.begin(), key.end());
+    patches.emplace_back(key, i < soup.boundary_patches.size() ? soup.boundary_patches[i] : 0);
+  }
+  std::sort(patches.begin(), patches.end());
+  auto fail = [&] {
     c3t3.clear();
     return false;
-  }
-  c3t3.rescan_after_load_of_triangulation();
-  // Boundary vertices lie on a surface patch (dimension 2), the others inside (dimension 3).
-  for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i)
-    for(std::uint32_t v : soup.boundary_triangles[i]) {
-      handles[v + 1]->set_dimension(2);
-      handles[v + 1]->set_index(Patch(i < soup.boundary_patches.size() ? soup.boundary_patches[i] : 0));
+  };
+
+  // An infinite cell on each boundary facet, oriented as CGAL's builder does, and the edges of the
+  // boundary to connect the infinite cells with each other.
+  struct Edge_use { std::uint32_t a, b; Cell_handle cell; int face; };
+  std::vector<Edge_use> edges;
+  for(std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while(j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if(j - i == 2) {
+      tds.set_adjacency(cells[uses[i].tet], uses[i].face, cells[uses[i + 1].tet], uses[i + 1].face);
+    } else if(j - i == 1) {
+      const Cell_handle c = cells[uses[i].tet];
+      const int f = uses[i].face;
+      const Cell_handle o = (f == 0 || f == 2)
+                              ? tds.create_cell(tr.infinite_vertex(), c->vertex((f + 2) % 4), c->vertex((f + 1) % 4), c->vertex((f + 3) % 4))
+                              : tds.create_cell(tr.infinite_vertex(), c->vertex((f + 3) % 4), c->vertex((f + 1) % 4), c->vertex((f + 2) % 4));
+      tds.set_adjacency(c, f, o, 0);
+      if(tr.infinite_vertex()->cell() == Cell_handle()) tr.infinite_vertex()->set_cell(o);
+      const auto patch = std::lower_bound(patches.begin(), patches.end(), std::make_pair(uses[i].key, INT_MIN));
+      const int id = patch != patches.end() && patch->first == uses[i].key ? patch->second : 0;
+      c->set_surface_patch_index(f, Patch(id));
+      o->set_surface_patch_index(0, Patch(id));
+      for(std::uint32_t x : uses[i].key) {
+        handles[x]->set_dimension(2);
+        handles[x]->set_index(Patch(id));
+      }
+      const std::uint32_t* key = uses[i].key.data();
+      // Face k of the infinite cell (k = 1, 2, 3) holds the infinite vertex and two finite ones.
+      for(int k = 1; k < 4; ++k) {
+        std::uint32_t e[2];
+        int n = 0;
+        for(int m = 1; m < 4; ++m)
+          if(m != k)
+            for(int q = 0; q < 3; ++q)
+              if(handles[key[q]] == o->vertex(m)) e[n++] = key[q];
+        edges.push_back({std::min(e[0], e[1]), std::max(e[0], e[1]), o, k});
+      }
+    } else {
+      return fail();
     }
+    i = j;
+  }
+  std::sort(edges.begin(), edges.end(), [](const Edge_use& x, const Edge_use& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  for(std::size_t i = 0; i < edges.size(); i += 2) {
+    if(i + 1 >= edges.size() || edges[i].a != edges[i + 1].a || edges[i].b != edges[i + 1].b ||
+       (i + 2 < edges.size() && edges[i + 2].a == edges[i].a && edges[i + 2].b == edges[i].b))
+      return fail(); // the boundary is not a closed manifold surface
+    tds.set_adjacency(edges[i].cell, edges[i].face, edges[i + 1].cell, edges[i + 1].face);
+  }
+  tds.set_dimension(3);
+  c3t3.rescan_after_load_of_triangulation();
+  if(vertex_handles) vertex_handles->swap(handles);
   return true;
 }
 

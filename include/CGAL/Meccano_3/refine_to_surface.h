@@ -45,7 +45,9 @@ struct Surface_refinement_options
 {
   double tolerance = 0.;            ///< absolute, in the surface's units (required, > 0)
   Surface_error measure = Surface_error::GEOMETRIC;
-  int max_level = 120;              ///< no tetrahedron is bisected beyond this level (40 halvings)
+  /// No tetrahedron is bisected beyond this level (three levels halve the size; the coordinates of
+  /// the nested mesh stay exact in doubles up to level 156).
+  int max_level = 150;
   /// Largest edge length of a tetrahedron in the meccano's coordinates (the unit cube); refined
   /// after the surface criterion holds. Infinity: no limit.
   double max_edge_length = std::numeric_limits<double>::infinity();

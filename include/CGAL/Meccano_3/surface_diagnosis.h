@@ -308,15 +308,29 @@ Surface_diagnosis diagnose_surface_file(const std::string& path, TriangleMesh& o
 /// \ingroup PkgMeccano3Ref
 /// Diagnoses a surface the caller already holds in any face graph; `out` receives the accepted,
 /// triangulated, outward-oriented copy.
+template <class FaceGraph, class TriangleMesh, class VertexPointMap>
+Surface_diagnosis diagnose_surface(const FaceGraph& surface, TriangleMesh& out, VertexPointMap vpm)
+{
+  using Point = typename boost::property_traits<VertexPointMap>::value_type;
+  using Out_point = typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  CGAL::Polygon_mesh_processing::polygon_mesh_to_polygon_soup(surface, points, polygons,
+                                                              CGAL::parameters::vertex_point_map(vpm));
+  // The copy is in the output's number type (doubles for the package's kernel).
+  std::vector<Out_point> converted;
+  converted.reserve(points.size());
+  for(const Point& p : points)
+    converted.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  return diagnose_polygon_soup(std::move(converted), std::move(polygons), out);
+}
+
+/// \ingroup PkgMeccano3Ref
 template <class FaceGraph, class TriangleMesh>
 Surface_diagnosis diagnose_surface(const FaceGraph& surface, TriangleMesh& out)
 {
-  using Point = typename boost::property_traits<
-    typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::const_type>::value_type;
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  CGAL::Polygon_mesh_processing::polygon_mesh_to_polygon_soup(surface, points, polygons);
-  return diagnose_polygon_soup(std::move(points), std::move(polygons), out);
+  return diagnose_surface(surface, out, get(CGAL::vertex_point, surface));
 }
 
 } // namespace Meccano_3

@@ -40,15 +40,20 @@ enum class Vertex_freedom : std::uint8_t
 /// Options of `untangle_and_smooth()`.
 struct Untangling_options
 {
-  int max_sweeps = 30;          ///< Gauss-Seidel sweeps over the movable vertices
+  int max_sweeps = 30;          ///< Gauss-Seidel sweeps
+  /// The first sweeps move every movable vertex; the later ones only the vertices of tetrahedra
+  /// that are inverted or of quality below `active_quality`, where the work is.
+  int full_sweeps = 3;
+  double active_quality = 0.3;
   int newton_steps = 4;         ///< Newton iterations per vertex and sweep
   double power = 1.;            ///< p of the objective sum (eta)^p; larger weighs the worst tetrahedra more
   /// epsilon of the modified determinant, relative to the mean |sigma| of the vertex's star
   /// (delta = sqrt(epsilon (epsilon - sigma_min)) when sigma_min < epsilon).
   double relative_epsilon = 1e-2;
-  /// Stop once no tetrahedron is inverted and a sweep raised the minimum and the mean quality by
-  /// less than this.
+  /// Stop once `patience` sweeps in a row removed no inverted tetrahedron and raised the minimum and
+  /// the mean quality by less than `stop_improvement` (after the full sweeps).
   double stop_improvement = 1e-3;
+  int patience = 2;
   bool parallel = true;         ///< colour the vertices and move those of a colour in parallel (TBB)
 };
 
@@ -352,27 +357,41 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
 
   double min_q = report.min_quality_before, mean_q = report.mean_quality_before;
   std::size_t inverted = report.inverted_before;
+  int stalled = 0;
+  std::vector<char> active(n, 1);
+  std::vector<std::uint32_t> batch;
   for(report.sweeps = 0; report.sweeps < options.max_sweeps;) {
+    if(report.sweeps >= options.full_sweeps) {
+      std::fill(active.begin(), active.end(), 0);
+      for(const auto& t : tetrahedra)
+        if(quality_of(t) < options.active_quality)
+          for(std::uint32_t v : t) active[v] = 1;
+    }
     ++report.sweeps;
     for(const auto& vertices : classes) {
+      batch.clear();
+      for(std::uint32_t v : vertices)
+        if(active[v]) batch.push_back(v);
 #ifdef CGAL_LINKED_WITH_TBB
-      if(options.parallel && vertices.size() > 256) {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 64),
+      if(options.parallel && batch.size() > 256) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.size(), 64),
                           [&](const tbb::blocked_range<std::size_t>& r) {
-                            for(std::size_t i = r.begin(); i != r.end(); ++i) optimize_vertex(vertices[i]);
+                            for(std::size_t i = r.begin(); i != r.end(); ++i) optimize_vertex(batch[i]);
                           });
         continue;
       }
 #endif
-      for(std::uint32_t v : vertices) optimize_vertex(v);
+      for(std::uint32_t v : batch) optimize_vertex(v);
     }
     const double previous_min = min_q, previous_mean = mean_q;
+    const std::size_t previous_inverted = inverted;
     measure(inverted, min_q, mean_q);
     report.inverted_per_sweep.push_back(inverted);
     report.min_quality_per_sweep.push_back(min_q);
-    if(inverted == 0 && min_q - previous_min < options.stop_improvement &&
-       mean_q - previous_mean < options.stop_improvement && previous_min > 0)
-      break;
+    const bool slow = inverted >= previous_inverted && min_q - previous_min < options.stop_improvement &&
+                      mean_q - previous_mean < options.stop_improvement;
+    stalled = report.sweeps > options.full_sweeps && slow ? stalled + 1 : 0;
+    if(stalled >= options.patience) break;
   }
   report.inverted_after = inverted;
   report.min_quality_after = min_q;

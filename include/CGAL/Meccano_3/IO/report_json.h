@@ -7,6 +7,7 @@
 #define CGAL_MECCANO_3_IO_REPORT_JSON_H
 
 #include <CGAL/Meccano_3/IO/Json_writer.h>
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/mesh_quality.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 
@@ -71,6 +72,90 @@ inline void write_json(Json_writer& w, const char* key, const Surface_diagnosis&
     .value("self_intersecting_pairs", d.self_intersecting_pairs)
     .value("reversed_inward_orientation", d.reversed_inward_orientation)
     .end_object();
+}
+
+/// \ingroup PkgMeccano3IO
+inline void write_json(Json_writer& w, const char* key, const Untangling_report& u)
+{
+  w.begin_object(key)
+    .value("sweeps", u.sweeps)
+    .value("colours", u.colours)
+    .value("inverted_before", u.inverted_before)
+    .value("inverted_after", u.inverted_after)
+    .value("min_quality_before", u.min_quality_before)
+    .value("min_quality_after", u.min_quality_after)
+    .value("mean_quality_after", u.mean_quality_after)
+    .values("inverted_per_sweep", u.inverted_per_sweep)
+    .values("min_quality_per_sweep", u.min_quality_per_sweep)
+    .value("seconds", u.seconds)
+    .end_object();
+}
+
+/// \ingroup PkgMeccano3IO
+/// Every figure of a run of `meccano_mesh_3()`.
+inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
+{
+  w.begin_object(key).value("status", error_name(r.status)).value("message", r.message);
+  write_json(w, "input", r.input);
+  const Meccano_placement& p = r.placement;
+  w.begin_object("meccano")
+    .values("center", p.center)
+    .values("axis_x", p.axes[0])
+    .values("axis_y", p.axes[1])
+    .values("axis_z", p.axes[2])
+    .value("size", p.size)
+    .value("clearance", p.clearance)
+    .end_object();
+  const Partition_report& q = r.partition;
+  w.begin_object("partition")
+    .value("status", error_name(q.status))
+    .value("input_triangles", q.input_triangles)
+    .value("triangles", q.triangles)
+    .value("subdivisions", q.subdivisions)
+    .value("split_edges", q.split_edges)
+    .value("flow_steps", q.flow_steps)
+    .value("star_shaped", q.star_shaped)
+    .value("rotations_tried", q.rotations_tried)
+    .value("relabelled_triangles", q.relabelled_triangles)
+    .value("balance", q.balance)
+    .values("patch_triangles", q.check.patch_triangles)
+    .end_object();
+  const Face_map_report& f = r.face_maps;
+  w.begin_object("face_maps")
+    .value("status", error_name(f.status))
+    .value("border_discrepancy", f.border_discrepancy)
+    .value("non_positive_triangles", f.non_positive_triangles)
+    .value("min_parameter_area", f.min_parameter_area)
+    .end_object();
+  const Surface_refinement_report& s = r.refinement;
+  w.begin_object("refinement")
+    .value("tolerance", r.tolerance)
+    .value("bounding_box_diagonal", r.bounding_box_diagonal)
+    .value("rounds", s.rounds)
+    .value("max_level", s.max_level)
+    .value("max_error", s.max_error)
+    .value("max_level_jump", s.max_level_jump)
+    .value("tetrahedra", s.tetrahedra)
+    .value("boundary_faces", s.boundary_faces)
+    .end_object();
+  w.value("inverted_after_mapping", r.inverted_after_mapping)
+    .value("inverted_after_relocation", r.inverted_after_relocation)
+    .value("inverted_after_optimization", r.inverted_after_optimization);
+  write_json(w, "untangling_fixed_boundary", r.untangling);
+  write_json(w, "optimization_sliding_boundary", r.sliding);
+  w.value("repair_rounds", r.repair_rounds).value("repaired_tetrahedra", r.repaired_tetrahedra);
+  w.value("tetrahedra", r.tetrahedra)
+    .value("vertices", r.vertices)
+    .value("boundary_triangles", r.boundary_triangles)
+    .value("boundary_vertices", r.boundary_vertices)
+    .value("levels", r.levels);
+  write_json(w, "quality", r.quality);
+  write_json(w, "boundary", r.boundary);
+  w.begin_object("seconds");
+  for(int i = 0; i < static_cast<int>(Meccano_stage::NUMBER_OF_STAGES); ++i)
+    w.value(stage_name(static_cast<Meccano_stage>(i)), r.seconds[i]);
+  w.value("total", r.total_seconds).end_object();
+  w.end_object();
 }
 
 } // namespace IO

@@ -1,0 +1,305 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The stages of the meccano method run one after the other on an accepted surface.
+
+#ifndef CGAL_MECCANO_3_INTERNAL_MECCANO_MESHER_H
+#define CGAL_MECCANO_3_INTERNAL_MECCANO_MESHER_H
+
+#include <CGAL/Meccano_3/Cube_surface_map.h>
+#include <CGAL/Meccano_3/Cube_surface_sliding.h>
+#include <CGAL/Meccano_3/Meccano_placement.h>
+#include <CGAL/Meccano_3/Meccano_result.h>
+#include <CGAL/Meccano_3/Nested_tetrahedral_mesh.h>
+#include <CGAL/Meccano_3/Surface_partition.h>
+#include <CGAL/Meccano_3/Tetrahedron_soup.h>
+#include <CGAL/Meccano_3/mesh_quality.h>
+#include <CGAL/Meccano_3/refine_to_surface.h>
+#include <CGAL/Meccano_3/untangle_and_smooth.h>
+#include <CGAL/Meccano_3/volume_map.h>
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <boost/optional.hpp>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Meccano_3 {
+namespace internal {
+
+struct Meccano_settings
+{
+  double tolerance = 0;              // absolute; 0: relative_tolerance times the bounding-box diagonal
+  double relative_tolerance = 0.001;
+  boost::optional<std::array<double, 3>> center;
+  boost::optional<double> size;
+  boost::optional<std::array<std::array<double, 3>, 3>> axes;
+  bool principal_axes = true;
+  int max_level = 150;
+  std::size_t max_tetrahedra = 50000000;
+  int max_sweeps = 30;
+  bool boundary_sliding = true;
+  int repair_rounds = 3;
+  double quality_power = 6.;  // p of the last sweeps, which raise the minimum quality
+};
+
+// The meccano mesh while it is built: the leaves of the nested mesh, their positions in the solid
+// and their points on the cube.
+struct Meccano_volume
+{
+  Nested_tetrahedral_mesh::Leaf_mesh leaves;
+  std::vector<Vec3> positions;
+  std::vector<Vec3> cube_points;
+};
+
+template <class K, class Visitor>
+class Meccano_mesher
+{
+  using Clock = std::chrono::steady_clock;
+  using Surface = CGAL::Surface_mesh<typename K::Point_3>;
+
+public:
+  Meccano_mesher(const Meccano_settings& settings, Visitor& visitor) : settings_(settings), visitor_(visitor) {}
+
+  // Meshes the accepted `surface`; fills the volume (on success) and the map.
+  Error_code run(const Surface& surface, Meccano_result& result, Cube_surface_map<K>& map, Meccano_volume& volume)
+  {
+    result_ = &result;
+    if(!place(surface) || !partition_and_map(surface, map) || !refine(surface, map, volume)) return result.status;
+    map_boundary(map, volume);
+    relocate(volume);
+    optimize(map, volume);
+    return result.status;
+  }
+
+private:
+  template <class F>
+  double timed(F f)
+  {
+    const auto start = Clock::now();
+    f();
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
+  bool fail(Error_code code, const std::string& message)
+  {
+    result_->status = code;
+    result_->message = message;
+    return false;
+  }
+
+  void done(Meccano_stage stage) { visitor_(stage, *result_); }
+
+  bool place(const Surface& surface)
+  {
+    Meccano_result& r = *result_;
+    r.seconds_of(Meccano_stage::PLACEMENT) = timed([&] {
+      r.placement = place_meccano<K>(surface, settings_.principal_axes && !settings_.axes,
+                                     settings_.center ? &*settings_.center : nullptr);
+      if(settings_.axes) r.placement.axes = *settings_.axes;
+      if(settings_.size) r.placement.size = *settings_.size;
+    });
+    done(Meccano_stage::PLACEMENT);
+    if(!(r.placement.size > 0))
+      return fail(Error_code::PLACEMENT_FAILED, settings_.center ? "the given meccano centre is not inside the solid"
+                                                                 : "no sampled point of the bounding box lies inside the solid");
+    return true;
+  }
+
+  bool partition_and_map(const Surface& surface, Cube_surface_map<K>& map)
+  {
+    Meccano_result& r = *result_;
+    std::vector<Vec3> points;
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    for(auto v : vertices(surface)) points.push_back(to_vec(surface.point(v)));
+    for(auto f : faces(surface)) {
+      std::array<std::uint32_t, 3> t;
+      int i = 0;
+      for(auto v : vertices_around_face(halfedge(f, surface), surface)) t[i++] = static_cast<std::uint32_t>(v);
+      triangles.push_back(t);
+    }
+    Surface_partition partition;
+    r.seconds_of(Meccano_stage::PARTITION) = timed([&] {
+      Partition_options options;
+      options.axes = r.placement.axes;
+      r.partition = partition_surface(points, triangles, partition, options);
+    });
+    done(Meccano_stage::PARTITION);
+    if(r.partition.status != Error_code::SUCCESS) return fail(r.partition.status, r.partition.message);
+    r.seconds_of(Meccano_stage::FACE_MAPS) = timed([&] { r.face_maps = map.build(partition); });
+    done(Meccano_stage::FACE_MAPS);
+    if(r.face_maps.status != Error_code::SUCCESS) return fail(r.face_maps.status, r.face_maps.message);
+    return true;
+  }
+
+  bool refine(const Surface& surface, const Cube_surface_map<K>& map, Meccano_volume& volume)
+  {
+    Meccano_result& r = *result_;
+    const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
+    r.bounding_box_diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                        CGAL::square(box.zmax() - box.zmin()));
+    r.tolerance = settings_.tolerance > 0 ? settings_.tolerance : settings_.relative_tolerance * r.bounding_box_diagonal;
+    r.seconds_of(Meccano_stage::REFINEMENT) = timed([&] {
+      Surface_refinement_options options;
+      options.tolerance = r.tolerance;
+      options.max_level = settings_.max_level;
+      options.max_tetrahedra = settings_.max_tetrahedra;
+      r.refinement = refine_to_surface(nested_, map, options);
+      volume.leaves = nested_.leaf_mesh();
+    });
+    r.levels = r.refinement.max_level;
+    done(Meccano_stage::REFINEMENT);
+    if(r.refinement.status != Error_code::SUCCESS) return fail(r.refinement.status, r.refinement.message);
+    return true;
+  }
+
+  static std::size_t inverted(const Meccano_volume& volume)
+  {
+    std::size_t count = 0;
+    for(const auto& t : volume.leaves.tetrahedra) {
+      const Vec3 &a = volume.positions[t[0]], &b = volume.positions[t[1]], &c = volume.positions[t[2]],
+                 &d = volume.positions[t[3]];
+      count += !(dot(b - a, cross(c - a, d - a)) > 0);
+    }
+    return count;
+  }
+
+  void map_boundary(const Cube_surface_map<K>& map, Meccano_volume& volume)
+  {
+    Meccano_result& r = *result_;
+    r.seconds_of(Meccano_stage::BOUNDARY_MAPPING) = timed([&] {
+      const auto& leaves = volume.leaves;
+      volume.cube_points = leaves.points;
+      volume.positions.resize(leaves.points.size());
+      for(std::size_t v = 0; v < leaves.points.size(); ++v) volume.positions[v] = r.placement.to_solid(leaves.points[v]);
+      map_boundary_to_surface(map, leaves.points, leaves.boundary_triangles, leaves.boundary_patches, volume.positions);
+    });
+    r.inverted_after_mapping = inverted(volume);
+    done(Meccano_stage::BOUNDARY_MAPPING);
+  }
+
+  void relocate(Meccano_volume& volume)
+  {
+    Meccano_result& r = *result_;
+    r.seconds_of(Meccano_stage::RELOCATION) = timed([&] {
+      std::vector<char> fixed(volume.positions.size());
+      for(std::size_t v = 0; v < fixed.size(); ++v) fixed[v] = volume.leaves.vertex_face[v] != 0;
+      r.relocation = harmonic_relocation(volume.leaves.points, volume.leaves.tetrahedra, fixed, volume.positions);
+    });
+    r.inverted_after_relocation = inverted(volume);
+    done(Meccano_stage::RELOCATION);
+  }
+
+  // Untangling and smoothing with the boundary fixed, then sliding on the surface; tetrahedra still
+  // inverted are bisected in the nested mesh (new vertices at the midpoints, on the surface through
+  // phi on the boundary) and the optimizer runs again around them. Last, sweeps with a high power p
+  // over the worst tetrahedra raise the minimum quality.
+  void optimize(const Cube_surface_map<K>& map, Meccano_volume& volume)
+  {
+    Meccano_result& r = *result_;
+    r.seconds_of(Meccano_stage::OPTIMIZATION) = timed([&] {
+      Untangling_options options;
+      options.max_sweeps = settings_.max_sweeps;
+      std::vector<Vertex_freedom> freedom(volume.positions.size(), Vertex_freedom::FREE);
+      for(std::size_t v = 0; v < freedom.size(); ++v)
+        if(volume.leaves.vertex_face[v]) freedom[v] = Vertex_freedom::FIXED;
+      r.untangling = untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, options);
+      if(!settings_.boundary_sliding) return;
+      auto slide = [&](const Untangling_options& o) {
+        Cube_surface_sliding<K> sliding(map, volume.cube_points, volume.leaves.vertex_face, volume.leaves.tetrahedra);
+        return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, sliding.freedom(), o, &sliding);
+      };
+      options.full_sweeps = 1;
+      r.sliding = slide(options);
+      options.full_sweeps = 0; // from now on, only around the worst tetrahedra
+      while(r.sliding.inverted_after > 0 && r.repair_rounds < settings_.repair_rounds) {
+        ++r.repair_rounds;
+        bisect_inverted(map, volume);
+        accumulate(r.sliding, slide(options));
+      }
+      options.power = settings_.quality_power;
+      accumulate(r.sliding, slide(options));
+    });
+    r.inverted_after_optimization = inverted(volume);
+    done(Meccano_stage::OPTIMIZATION);
+  }
+
+  static void accumulate(Untangling_report& total, const Untangling_report& more)
+  {
+    total.sweeps += more.sweeps;
+    total.inverted_after = more.inverted_after;
+    total.min_quality_after = more.min_quality_after;
+    total.mean_quality_after = more.mean_quality_after;
+    total.inverted_per_sweep.insert(total.inverted_per_sweep.end(), more.inverted_per_sweep.begin(), more.inverted_per_sweep.end());
+    total.min_quality_per_sweep.insert(total.min_quality_per_sweep.end(), more.min_quality_per_sweep.begin(),
+                                       more.min_quality_per_sweep.end());
+    total.seconds += more.seconds;
+  }
+
+  void bisect_inverted(const Cube_surface_map<K>& map, Meccano_volume& volume)
+  {
+    using Index = Nested_tetrahedral_mesh::Index;
+    const auto& old = volume.leaves;
+    std::vector<Index> marked;
+    for(std::size_t t = 0; t < old.tetrahedra.size(); ++t) {
+      const auto& q = old.tetrahedra[t];
+      const Vec3 &a = volume.positions[q[0]], &b = volume.positions[q[1]], &c = volume.positions[q[2]],
+                 &d = volume.positions[q[3]];
+      if(!(dot(b - a, cross(c - a, d - a)) > 0)) marked.push_back(old.elements[t]);
+    }
+    result_->repaired_tetrahedra += marked.size();
+    // Where every nested vertex is now (positions and cube points move with the optimizer).
+    std::vector<Vec3> position(nested_.vertex_index_end()), cube(nested_.vertex_index_end());
+    std::vector<char> known(nested_.vertex_index_end(), 0);
+    for(std::size_t v = 0; v < old.points.size(); ++v) {
+      position[old.nested_vertex[v]] = volume.positions[v];
+      cube[old.nested_vertex[v]] = volume.cube_points[v];
+      known[old.nested_vertex[v]] = 1;
+    }
+    nested_.refine(marked);
+    Meccano_volume next;
+    next.leaves = nested_.leaf_mesh();
+    const auto parents = nested_.vertex_parents();
+    position.resize(nested_.vertex_index_end());
+    cube.resize(nested_.vertex_index_end());
+    known.resize(nested_.vertex_index_end(), 0);
+    // New vertices in creation order, so that their parents are placed first.
+    std::vector<Index> fresh;
+    for(Index v : next.leaves.nested_vertex)
+      if(!known[v]) fresh.push_back(v);
+    std::sort(fresh.begin(), fresh.end());
+    std::vector<std::uint8_t> face_of(nested_.vertex_index_end(), 0);
+    for(std::size_t v = 0; v < next.leaves.points.size(); ++v) face_of[next.leaves.nested_vertex[v]] = next.leaves.vertex_face[v];
+    for(Index v : fresh) {
+      // The midpoint of the parents' current cube points: bisecting a valid tetrahedron of the
+      // parametrization at its edge's midpoint keeps it valid.
+      const auto [a, b] = parents[v];
+      cube[v] = 0.5 * (cube[a] + cube[b]);
+      position[v] = face_of[v] ? map.to_surface(face_of[v], cube[v]) : 0.5 * (position[a] + position[b]);
+      known[v] = 1;
+    }
+    next.positions.resize(next.leaves.points.size());
+    next.cube_points.resize(next.leaves.points.size());
+    for(std::size_t v = 0; v < next.leaves.points.size(); ++v) {
+      next.positions[v] = position[next.leaves.nested_vertex[v]];
+      next.cube_points[v] = cube[next.leaves.nested_vertex[v]];
+    }
+    volume = std::move(next);
+  }
+
+  const Meccano_settings& settings_;
+  Visitor& visitor_;
+  Meccano_result* result_ = nullptr;
+  Nested_tetrahedral_mesh nested_;
+};
+
+} // namespace internal
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_INTERNAL_MECCANO_MESHER_H

@@ -1,0 +1,102 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Named parameters of the package. CGAL 5.5 generates its chainable parameter members from one list
+// inside CGAL, so a package outside CGAL cannot add to it: Meccano_3 has its own tags, read with
+// CGAL's `choose_parameter(get_parameter(np, tag), default)`, and its own pack type, derived from
+// CGAL's, whose members chain both its options and `vertex_point_map`. CGAL's own free functions
+// (`CGAL::parameters::vertex_point_map(...)`) can also be extended with ours, as a base pack.
+
+#ifndef CGAL_MECCANO_3_PARAMETERS_H
+#define CGAL_MECCANO_3_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+namespace CGAL {
+namespace Meccano_3 {
+namespace internal_np {
+
+#define CGAL_MECCANO_3_PARAMETERS(X)                                                                  \
+  X(tolerance)                                                                                        \
+  X(relative_tolerance)                                                                               \
+  X(meccano_center)                                                                                   \
+  X(meccano_size)                                                                                     \
+  X(meccano_axes)                                                                                     \
+  X(principal_axes)                                                                                   \
+  X(max_level)                                                                                        \
+  X(max_tetrahedra)                                                                                   \
+  X(max_sweeps)                                                                                       \
+  X(boundary_sliding)                                                                                 \
+  X(repair_rounds)                                                                                    \
+  X(parametrization_map)                                                                              \
+  X(surface_map_output)                                                                               \
+  X(visitor)
+
+#define CGAL_MECCANO_3_TAG(name) enum name##_t { name };
+CGAL_MECCANO_3_PARAMETERS(CGAL_MECCANO_3_TAG)
+#undef CGAL_MECCANO_3_TAG
+
+} // namespace internal_np
+
+/// \ingroup PkgMeccano3Ref
+/// A pack of named parameters: CGAL's `Named_function_parameters` with members for the options of
+/// Meccano_3 (and for `vertex_point_map`), so that `parameters::tolerance(0.1).max_level(60)` chains.
+template <class T, class Tag, class Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  using CGAL_base = CGAL::Named_function_parameters<T, Tag, Base>;
+  using CGAL_base::CGAL_base;
+  Named_parameters(const CGAL_base& b) : CGAL_base(b) {}
+
+#define CGAL_MECCANO_3_MEMBER(name)                                                                   \
+  template <class V>                                                                                  \
+  Named_parameters<V, internal_np::name##_t, CGAL_base> name(const V& v) const                        \
+  {                                                                                                   \
+    return Named_parameters<V, internal_np::name##_t, CGAL_base>(v, *this);                           \
+  }
+  CGAL_MECCANO_3_PARAMETERS(CGAL_MECCANO_3_MEMBER)
+#undef CGAL_MECCANO_3_MEMBER
+
+  template <class V>
+  Named_parameters<V, CGAL::internal_np::vertex_point_t, CGAL_base> vertex_point_map(const V& v) const
+  {
+    return Named_parameters<V, CGAL::internal_np::vertex_point_t, CGAL_base>(v, *this);
+  }
+};
+
+namespace parameters {
+
+/// \ingroup PkgMeccano3Ref
+/// The empty pack.
+inline Named_parameters<bool, CGAL::internal_np::all_default_t> default_values() { return {}; }
+
+#define CGAL_MECCANO_3_FREE(name)                                                                     \
+  template <class V>                                                                                  \
+  Named_parameters<V, internal_np::name##_t> name(const V& v)                                         \
+  {                                                                                                   \
+    return Named_parameters<V, internal_np::name##_t>(v);                                             \
+  }                                                                                                   \
+  template <class V, class T, class Tag, class Base>                                                  \
+  Named_parameters<V, internal_np::name##_t, CGAL::Named_function_parameters<T, Tag, Base>> name(      \
+    const V& v, const CGAL::Named_function_parameters<T, Tag, Base>& base)                            \
+  {                                                                                                   \
+    return Named_parameters<V, internal_np::name##_t, CGAL::Named_function_parameters<T, Tag, Base>>( \
+      v, base);                                                                                       \
+  }
+CGAL_MECCANO_3_PARAMETERS(CGAL_MECCANO_3_FREE)
+#undef CGAL_MECCANO_3_FREE
+
+template <class V>
+Named_parameters<V, CGAL::internal_np::vertex_point_t> vertex_point_map(const V& v)
+{
+  return Named_parameters<V, CGAL::internal_np::vertex_point_t>(v);
+}
+
+} // namespace parameters
+} // namespace Meccano_3
+} // namespace CGAL
+
+#undef CGAL_MECCANO_3_PARAMETERS
+
+#endif // CGAL_MECCANO_3_PARAMETERS_H

@@ -1,0 +1,246 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The meccano method: an adaptive tetrahedral mesh of a genus-zero solid and its volume
+// parametrization onto a cube, from the solid's surface triangulation and a tolerance.
+
+#ifndef CGAL_MECCANO_MESH_3_H
+#define CGAL_MECCANO_MESH_3_H
+
+#include <CGAL/Meccano_3/Meccano_result.h>
+#include <CGAL/Meccano_3/Tetrahedron_soup.h>
+#include <CGAL/Meccano_3/internal/Meccano_mesher.h>
+#include <CGAL/Meccano_3/parameters.h>
+#include <CGAL/Meccano_3/surface_diagnosis.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <chrono>
+#include <vector>
+
+namespace CGAL {
+
+/*!
+\ingroup PkgMeccano3Ref
+
+meshes the solid bounded by `surface` with the meccano method and fills `c3t3` with the mesh; the
+vertices' points on the cube [0,1]^3 (the volume parametrization) go to the named parameter
+`parametrization_map`. The method works in seven steps:
+1. place a cube (the meccano) inside the solid, with the solid's principal axes;
+2. split the surface into six patches with the cube's face structure (conformalized mean curvature
+   flow to a sphere, central projection onto the cube, repairs and straightened borders), and map each
+   patch one-to-one onto its face with Floater's mean value parametrization: this is the bijection
+   phi between the cube's boundary and the surface;
+3. start from the cube in six Kuhn tetrahedra;
+4. refine it by Kossaczky's conforming bisection until phi of its boundary triangulation
+   approximates the surface within the tolerance;
+5. move the boundary vertices onto the surface through phi;
+6. relocate the inner vertices at the discrete harmonic extension of the boundary;
+7. untangle and smooth simultaneously, first with the boundary fixed, then with the boundary vertices
+   sliding on the surface in their cube-face coordinates; tetrahedra still inverted are bisected
+   (keeping the mesh nested) and optimized again.
+
+Every cell of the result is in subdomain 1 and every boundary facet carries the id of its cube face as
+surface patch index (1 = +X, 2 = -X, 3 = +Y, 4 = -Y, 5 = +Z, 6 = -Z). The triangulation is valid but not
+Delaunay: do not give it to Mesh_3's optimizers (`CGAL::tetrahedral_isotropic_remeshing()` accepts it).
+
+The input is checked first (closed, manifold, one component, genus zero, no degenerate face, no
+self-intersection); an inward orientation is fixed. Bad input, or a stage that fails, gives a status
+other than `Meccano_3::Error_code::SUCCESS` with a message and leaves `c3t3` empty: the function
+never aborts, and never returns a mesh with an inverted tetrahedron as a success.
+
+\tparam TriangleMesh a model of `FaceListGraph`
+\tparam C3T3 a `Mesh_complex_3_in_triangulation_3` whose surface patch index is constructible from `int`,
+        such as `Meccano_3::Default_mesh_complex_3<K>::type`
+
+\param surface the boundary of the solid
+\param c3t3 the output mesh
+\param np an optional sequence of named parameters from `CGAL::Meccano_3::parameters`:
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{a property map associating points to the vertices of `surface`}
+    \cgalParamDefault{`boost::get(CGAL::vertex_point, surface)`}
+  \cgalParamNEnd
+  \cgalParamNBegin{tolerance}
+    \cgalParamDescription{how far the mesh boundary may be from the surface, in the surface's units:
+      the largest distance from a surface vertex to the image of the boundary face it maps into, and
+      from phi at the midpoints of the boundary edges to the image faces (see `Meccano_3::Surface_error`)}
+    \cgalParamType{`double`}
+    \cgalParamDefault{`relative_tolerance` times the bounding-box diagonal}
+  \cgalParamNEnd
+  \cgalParamNBegin{relative_tolerance}
+    \cgalParamDescription{the tolerance as a fraction of the bounding-box diagonal}
+    \cgalParamType{`double`}
+    \cgalParamDefault{0.001}
+  \cgalParamNEnd
+  \cgalParamNBegin{meccano_center}
+    \cgalParamDescription{the centre of the cube, which must be inside the solid}
+    \cgalParamType{`std::array<double,3>`}
+    \cgalParamDefault{the sampled inside point farthest from the surface}
+  \cgalParamNEnd
+  \cgalParamNBegin{meccano_size}
+    \cgalParamDescription{the cube's edge length (recorded with the parametrization)}
+    \cgalParamType{`double`}
+    \cgalParamDefault{the largest cube at the centre inside the sphere free of the surface}
+  \cgalParamNEnd
+  \cgalParamNBegin{meccano_axes}
+    \cgalParamDescription{the cube's axes: three orthonormal, right-handed vectors; they orient the
+      partition (the first rotation tried)}
+    \cgalParamType{`std::array<std::array<double,3>,3>`}
+    \cgalParamDefault{the principal axes, or the coordinate axes when `principal_axes` is false}
+  \cgalParamNEnd
+  \cgalParamNBegin{principal_axes}
+    \cgalParamDescription{whether the cube follows the solid's principal axes}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{max_level}
+    \cgalParamDescription{no tetrahedron is bisected beyond this level (three levels halve the size);
+      if the tolerance needs more, the status is `REFINEMENT_LIMIT_REACHED`}
+    \cgalParamType{`int`}
+    \cgalParamDefault{150 (50 halvings: the nested mesh's coordinates are exact doubles to level 156)}
+  \cgalParamNEnd
+  \cgalParamNBegin{max_tetrahedra}
+    \cgalParamDescription{the refinement stops with `REFINEMENT_LIMIT_REACHED` beyond this many tetrahedra}
+    \cgalParamType{`std::size_t`}
+    \cgalParamDefault{50,000,000}
+  \cgalParamNEnd
+  \cgalParamNBegin{max_sweeps}
+    \cgalParamDescription{the most sweeps of the untangling and smoothing, in each of its phases}
+    \cgalParamType{`int`}
+    \cgalParamDefault{30}
+  \cgalParamNEnd
+  \cgalParamNBegin{boundary_sliding}
+    \cgalParamDescription{whether boundary vertices slide on the surface during the optimization}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{repair_rounds}
+    \cgalParamDescription{how many times tetrahedra still inverted are bisected and optimized again}
+    \cgalParamType{`int`}
+    \cgalParamDefault{3}
+  \cgalParamNEnd
+  \cgalParamNBegin{parametrization_map}
+    \cgalParamDescription{receives, for every vertex of `c3t3`, its point of the unit cube [0,1]^3}
+    \cgalParamType{a model of `WritablePropertyMap` with `C3T3::Vertex_handle` as key type and a point type
+      constructible from three `double` as value type}
+    \cgalParamDefault{none}
+  \cgalParamNEnd
+  \cgalParamNBegin{surface_map_output}
+    \cgalParamDescription{receives the bijection phi between the cube's boundary and the surface}
+    \cgalParamType{`Meccano_3::Cube_surface_map<Epick>*`}
+    \cgalParamDefault{none}
+  \cgalParamNEnd
+  \cgalParamNBegin{visitor}
+    \cgalParamDescription{called after every stage with the stage and the figures so far}
+    \cgalParamType{a callable `void(Meccano_3::Meccano_stage, const Meccano_3::Meccano_result&)`}
+    \cgalParamDefault{`Meccano_3::Default_meccano_visitor`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\returns the status and the figures of every stage (`Meccano_3::Meccano_result`)
+*/
+template <class TriangleMesh, class C3T3, class NamedParameters = Meccano_3::Named_parameters<bool, internal_np::all_default_t>>
+Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3,
+                                         const NamedParameters& np = Meccano_3::parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  namespace M3 = Meccano_3;
+  namespace mnp = Meccano_3::internal_np;
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel; // the package computes in doubles
+  const auto start = std::chrono::steady_clock::now();
+
+  M3::internal::Meccano_settings settings;
+  settings.tolerance = choose_parameter(get_parameter(np, mnp::tolerance), 0.);
+  settings.relative_tolerance = choose_parameter(get_parameter(np, mnp::relative_tolerance), 0.001);
+  if(!is_default_parameter<NamedParameters, mnp::meccano_center_t>::value)
+    settings.center = std::array<double, 3>(choose_parameter(get_parameter(np, mnp::meccano_center), std::array<double, 3>{}));
+  if(!is_default_parameter<NamedParameters, mnp::meccano_size_t>::value)
+    settings.size = double(choose_parameter(get_parameter(np, mnp::meccano_size), 0.));
+  if(!is_default_parameter<NamedParameters, mnp::meccano_axes_t>::value)
+    settings.axes = std::array<std::array<double, 3>, 3>(
+      choose_parameter(get_parameter(np, mnp::meccano_axes), std::array<std::array<double, 3>, 3>{}));
+  settings.principal_axes = choose_parameter(get_parameter(np, mnp::principal_axes), true);
+  settings.max_level = choose_parameter(get_parameter(np, mnp::max_level), 150);
+  settings.max_tetrahedra = choose_parameter(get_parameter(np, mnp::max_tetrahedra), std::size_t(50000000));
+  settings.max_sweeps = choose_parameter(get_parameter(np, mnp::max_sweeps), 30);
+  settings.boundary_sliding = choose_parameter(get_parameter(np, mnp::boundary_sliding), true);
+  settings.repair_rounds = choose_parameter(get_parameter(np, mnp::repair_rounds), 3);
+  auto visitor = choose_parameter(get_parameter(np, mnp::visitor), M3::Default_meccano_visitor());
+  M3::Cube_surface_map<K>* map_output =
+    choose_parameter(get_parameter(np, mnp::surface_map_output), static_cast<M3::Cube_surface_map<K>*>(nullptr));
+  auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, surface));
+
+  M3::Meccano_result result;
+  c3t3.clear();
+  auto finish = [&](M3::Error_code code, const std::string& message) {
+    result.status = code;
+    if(!message.empty()) result.message = message;
+    result.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  };
+  if(!(settings.tolerance >= 0) || !(settings.relative_tolerance > 0) || settings.max_level < 0 ||
+     settings.max_sweeps < 0 || (settings.size && !(*settings.size > 0)))
+    return finish(M3::Error_code::INVALID_PARAMETER, "a tolerance, size or limit is out of range");
+
+  // 1. The input check, on a copy that the method owns (triangulated, outward).
+  CGAL::Surface_mesh<K::Point_3> checked;
+  const auto check_start = std::chrono::steady_clock::now();
+  result.input = M3::diagnose_surface(surface, checked, vpm);
+  result.seconds_of(M3::Meccano_stage::INPUT_CHECK) =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count();
+  visitor(M3::Meccano_stage::INPUT_CHECK, result);
+  if(!result.input.accepted()) return finish(result.input.status, result.input.message);
+
+  // 2.-7. The stages.
+  M3::Cube_surface_map<K> local_map;
+  M3::Cube_surface_map<K>& map = map_output ? *map_output : local_map;
+  M3::internal::Meccano_volume volume;
+  M3::internal::Meccano_mesher<K, decltype(visitor)> mesher(settings, visitor);
+  if(mesher.run(checked, result, map, volume) != M3::Error_code::SUCCESS) return finish(result.status, "");
+
+  // The result: checked with exact predicates, then stored in the C3T3.
+  const auto output_start = std::chrono::steady_clock::now();
+  M3::Tetrahedron_soup<K::Point_3> soup;
+  for(const auto& p : volume.positions) soup.points.emplace_back(p[0], p[1], p[2]);
+  soup.tetrahedra = volume.leaves.tetrahedra;
+  soup.boundary_triangles = volume.leaves.boundary_triangles;
+  soup.boundary_patches.assign(volume.leaves.boundary_patches.begin(), volume.leaves.boundary_patches.end());
+  result.quality = M3::measure_mesh_quality(soup.points, soup.tetrahedra);
+  result.boundary = M3::check_boundary(soup.points.size(), soup.tetrahedra);
+  result.tetrahedra = soup.tetrahedra.size();
+  result.vertices = soup.points.size();
+  result.boundary_triangles = soup.boundary_triangles.size();
+  result.boundary_vertices = result.boundary.boundary_vertices;
+  result.inverted_after_optimization = result.quality.inverted + result.quality.degenerate;
+  if(!result.quality.valid())
+    return finish(M3::Error_code::INVERTED_TETRAHEDRA,
+                  std::to_string(result.quality.inverted) + " inverted and " + std::to_string(result.quality.degenerate) +
+                    " flat tetrahedra are left after the optimization");
+  std::vector<typename C3T3::Vertex_handle> handles;
+  if(!M3::tetrahedron_soup_to_c3t3(soup, c3t3, &handles))
+    return finish(M3::Error_code::OUTPUT_FAILED, "the mesh could not be stored in the C3T3");
+  if(!is_default_parameter<NamedParameters, mnp::parametrization_map_t>::value) {
+    auto parametrization = get_parameter(np, mnp::parametrization_map);
+    using Value = typename boost::property_traits<decltype(parametrization)>::value_type;
+    for(std::size_t v = 0; v < handles.size(); ++v)
+      put(parametrization, handles[v], Value(volume.cube_points[v][0], volume.cube_points[v][1], volume.cube_points[v][2]));
+  }
+  result.seconds_of(M3::Meccano_stage::OUTPUT) =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - output_start).count();
+  result.message = "meshed: " + std::to_string(result.tetrahedra) + " tetrahedra, " +
+                   std::to_string(result.vertices) + " vertices";
+  visitor(M3::Meccano_stage::OUTPUT, result);
+  return finish(M3::Error_code::SUCCESS, "");
+}
+
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_MESH_3_H
