@@ -67,9 +67,8 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamDefault{`boost::get(CGAL::vertex_point, surface)`}
   \cgalParamNEnd
   \cgalParamNBegin{tolerance}
-    \cgalParamDescription{how far the mesh boundary may be from the surface, in the surface's units:
-      the largest distance from a surface vertex to the image of the boundary face it maps into, and
-      from phi at the midpoints of the boundary edges to the image faces (see `Meccano_3::Surface_error`)}
+    \cgalParamDescription{how far the mesh boundary may be from the surface, in the surface's units: a
+      bound of their two-sided Hausdorff distance (see `surface_error`)}
     \cgalParamType{`double`}
     \cgalParamDefault{`relative_tolerance` times the bounding-box diagonal}
   \cgalParamNEnd
@@ -77,6 +76,14 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamDescription{the tolerance as a fraction of the bounding-box diagonal}
     \cgalParamType{`double`}
     \cgalParamDefault{0.001}
+  \cgalParamNEnd
+  \cgalParamNBegin{surface_error}
+    \cgalParamDescription{how the distance between the mesh boundary and the surface is measured against
+      the tolerance: the whole displacement of phi from its linear interpolation on each boundary face
+      (`PARAMETRIC`), which bounds the two-sided Hausdorff distance, or only the surface's heights over
+      the boundary triangles (`GEOMETRIC`, with a margin of 15%)}
+    \cgalParamType{`Meccano_3::Surface_error`}
+    \cgalParamDefault{`Meccano_3::Surface_error::PARAMETRIC`}
   \cgalParamNEnd
   \cgalParamNBegin{meccano_center}
     \cgalParamDescription{the centre of the cube, which must be inside the solid}
@@ -160,6 +167,7 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
   M3::internal::Meccano_settings settings;
   settings.tolerance = choose_parameter(get_parameter(np, mnp::tolerance), 0.);
   settings.relative_tolerance = choose_parameter(get_parameter(np, mnp::relative_tolerance), 0.001);
+  settings.surface_error = choose_parameter(get_parameter(np, mnp::surface_error), M3::Surface_error::PARAMETRIC);
   if(!is_default_parameter<NamedParameters, mnp::meccano_center_t>::value)
     settings.center = std::array<double, 3>(choose_parameter(get_parameter(np, mnp::meccano_center), std::array<double, 3>{}));
   if(!is_default_parameter<NamedParameters, mnp::meccano_size_t>::value)
@@ -227,7 +235,7 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
   std::vector<typename C3T3::Vertex_handle> handles;
   if(!M3::tetrahedron_soup_to_c3t3(soup, c3t3, &handles))
     return finish(M3::Error_code::OUTPUT_FAILED, "the mesh could not be stored in the C3T3");
-  if(!is_default_parameter<NamedParameters, mnp::parametrization_map_t>::value) {
+  if constexpr(!is_default_parameter<NamedParameters, mnp::parametrization_map_t>::value) {
     auto parametrization = get_parameter(np, mnp::parametrization_map);
     using Value = typename boost::property_traits<decltype(parametrization)>::value_type;
     for(std::size_t v = 0; v < handles.size(); ++v)

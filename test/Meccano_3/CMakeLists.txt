@@ -2,17 +2,44 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every closed genus-zero mesh of CGAL's data set (what the input check accepts).
+set(MECCANO_GENUS_ZERO_MODELS
+  armadillo.off beam.off bear.off bear_bis.off blob-closed.off blobby-shuffled.off blobby.off
+  bunny00.off cactus.off cheese-box.off corner.off corner_poly.off corner_with_sharp_edge.off
+  cross.off cross_quad.off cube-meshed.off cube-shuffled.off cube.off cube4-shuffled.off
+  cube_poly.off cube_quad.off dino.off dragknob.off ellipe0.003.off ellipsoid.off fandisk-box.off
+  fandisk.off fandisk_large.off geosphere.off hand.off handle.off hedra.off homer.off
+  horizons-domain.off icosahedron.off itemb.off larger_sphere.off oblong-shuffled.off oblong.off
+  octahedron.off part.off prim.off pyramid.off quint_tris.off reference_tetrahedron.off
+  retinal.off small_cube.off sphere.off sphere966.off spool.off star.off tet-shuffled.off
+  tetrahedron.off translated-cube.off triceratops.off tripod.off u.off colored_tetra.ply
+  sphere.ply sphere.stl)
+
+# meccano_add_test(name [LARGE filter]): the tests of one program; those matching the GoogleTest
+# filter given after LARGE get the label `large` (the whole data set: `ctest -L large`).
 function(meccano_add_test name)
+  cmake_parse_arguments(ARG "" "LARGE" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Meccano_3 GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_compile_definitions(${name} PRIVATE MECCANO_DATA_DIR="${MECCANO_DATA_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${name}")
+  string(REPLACE ";" "\\;" models "${MECCANO_GENUS_ZERO_MODELS}")
+  target_compile_definitions(${name} PRIVATE MECCANO_DATA_DIR="${MECCANO_DATA_DIR}"
+                                             "MECCANO_GENUS_ZERO_MODELS=\"${models}\"")
+  if(ARG_LARGE)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${ARG_LARGE}" PROPERTIES LABELS "${name}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${ARG_LARGE}" PROPERTIES LABELS "large")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${name}")
+  endif()
 endfunction()
 
 meccano_add_test(test_surface_diagnosis)
 meccano_add_test(test_mesh_quality)
 meccano_add_test(test_nested_tetrahedral_mesh)
+meccano_add_test(test_surface_partition)
+meccano_add_test(test_refine_to_surface)
+meccano_add_test(test_untangle_and_smooth)
+meccano_add_test(test_meccano_mesh_3 LARGE "CGALData/*")
 
 # Runs a program and checks its exit status, its output, and which files it wrote.
 set(MECCANO_EXPECT_RUN "${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake")
@@ -43,18 +70,6 @@ meccano_check_case(cube_quad.off 0 "triangulated 6 polygons.*accepted")
 meccano_check_case(tetrahedron.off 0 "faced inward: reversed.*accepted")
 
 # Every closed genus-zero mesh of CGAL's data set is accepted.
-set(MECCANO_GENUS_ZERO_MODELS
-  armadillo.off beam.off bear.off bear_bis.off blob-closed.off blobby-shuffled.off blobby.off
-  bunny00.off cactus.off cheese-box.off corner.off corner_poly.off corner_with_sharp_edge.off
-  cross.off cross_quad.off cube-meshed.off cube-shuffled.off cube.off cube4-shuffled.off
-  cube_poly.off cube_quad.off dino.off dragknob.off ellipe0.003.off ellipsoid.off fandisk-box.off
-  fandisk.off fandisk_large.off geosphere.off hand.off handle.off hedra.off homer.off
-  horizons-domain.off icosahedron.off itemb.off larger_sphere.off oblong-shuffled.off oblong.off
-  octahedron.off part.off prim.off pyramid.off quint_tris.off reference_tetrahedron.off
-  retinal.off small_cube.off sphere.off sphere966.off spool.off star.off tet-shuffled.off
-  tetrahedron.off translated-cube.off triceratops.off tripod.off u.off colored_tetra.ply
-  sphere.ply sphere.stl
-  CACHE INTERNAL "CGAL's closed genus-zero surfaces")
 foreach(model IN LISTS MECCANO_GENUS_ZERO_MODELS)
   add_test(NAME cli_accepts_${model}
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=${MECCANO_DATA_DIR}/${model};--check"

@@ -143,6 +143,107 @@ public:
     return t;
   }
 
+  /// Calls `f(v)` for every vertex v of the map whose cube point lies in the triangle (a, b, c) of face
+  /// `face`, searching from `hint`, a triangle of that face near the triangle.
+  template <class Function>
+  void for_each_vertex_in(int face, const Point& a, const Point& b, const Point& c, Index hint, Function f) const
+  {
+    using namespace internal;
+    const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
+    const double x0 = std::min({a[a1], b[a1], c[a1]}), x1 = std::max({a[a1], b[a1], c[a1]});
+    const double y0 = std::min({a[a2], b[a2], c[a2]}), y1 = std::max({a[a2], b[a2], c[a2]});
+    auto orient = [&](const Point& p, const Point& q, const Point& r) {
+      return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
+    };
+    const double area = orient(a, b, c);
+    auto overlaps = [&](Index t) {
+      double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
+      for(Index v : triangles_[t]) {
+        u0 = std::min(u0, cube_[v][a1]);
+        u1 = std::max(u1, cube_[v][a1]);
+        v0 = std::min(v0, cube_[v][a2]);
+        v1 = std::max(v1, cube_[v][a2]);
+      }
+      return u1 >= x0 && u0 <= x1 && v1 >= y0 && v0 <= y1;
+    };
+    // Visit stamps, per thread, so that a search costs what it visits.
+    thread_local std::vector<Index> stack, triangle_stamp, vertex_stamp;
+    thread_local Index stamp = 0;
+    if(triangle_stamp.size() != triangles_.size() || vertex_stamp.size() != cube_.size() || stamp == none - 1) {
+      triangle_stamp.assign(triangles_.size(), 0);
+      vertex_stamp.assign(cube_.size(), 0);
+      stamp = 0;
+    }
+    ++stamp;
+    stack.clear();
+    std::array<double, 3> bary;
+    stack.push_back(locate(face, (1. / 3.) * (a + b + c), bary, hint));
+    triangle_stamp[stack.back()] = stamp;
+    while(!stack.empty()) {
+      const Index t = stack.back();
+      stack.pop_back();
+      for(Index v : triangles_[t]) {
+        if(vertex_stamp[v] == stamp) continue;
+        vertex_stamp[v] = stamp;
+        const Point& p = cube_[v];
+        if(area * orient(p, b, c) >= 0 && area * orient(a, p, c) >= 0 && area * orient(a, b, p) >= 0) f(v);
+      }
+      for(int i = 0; i < 3; ++i) {
+        const Index n = neighbor_[3 * t + i];
+        if(n == none || patch_[n] != face || triangle_stamp[n] == stamp) continue;
+        triangle_stamp[n] = stamp;
+        if(overlaps(n)) stack.push_back(n);
+      }
+    }
+  }
+
+  /// Calls `f(p, s)` for every crossing of the segment [a, b] of face `face` with an edge of the face's
+  /// parameter triangulation (where phi bends along the segment): p is the surface point, s in (0, 1)
+  /// where the crossing is along [a, b]. Walks from `hint`. With the map's vertices inside a triangle,
+  /// these are where the piecewise linear phi departs most from its linear interpolation.
+  template <class Function>
+  void for_each_crossing(int face, const Point& a, const Point& b, Index hint, Function f) const
+  {
+    using namespace internal;
+    const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
+    auto cross2 = [&](const Point& p, const Point& q, const Point& r) {
+      return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
+    };
+    std::array<double, 3> bary;
+    Index t = locate(face, a, bary, hint);
+    Index previous = none;
+    double position = 0; // how far along [a, b] the walk is
+    for(int step = 0; step < 4096; ++step) {
+      // The segment leaves t through the edge it meets first beyond `position`.
+      const auto& tri = triangles_[t];
+      int exit = -1;
+      double exit_at = INFINITY;
+      for(int i = 0; i < 3; ++i) {
+        if(neighbor_[3 * t + i] == previous) continue;
+        const Point &p = cube_[tri[i]], &q = cube_[tri[(i + 1) % 3]];
+        const double sp = cross2(a, b, p), sq = cross2(a, b, q);
+        if((sp > 0 && sq > 0) || (sp < 0 && sq < 0)) continue;
+        const double denominator = cross2(p, q, b) - cross2(p, q, a);
+        if(denominator == 0) continue;
+        const double s = -cross2(p, q, a) / denominator;
+        if(s > position && s < exit_at) {
+          exit = i;
+          exit_at = s;
+        }
+      }
+      if(exit < 0 || exit_at >= 1) return; // b is in t
+      const Point &p = cube_[tri[exit]], &q = cube_[tri[(exit + 1) % 3]];
+      const double sp = cross2(a, b, p), sq = cross2(a, b, q);
+      const double w = sp == sq ? 0. : sp / (sp - sq); // where the crossing is on pq
+      f((1. - w) * points_[tri[exit]] + w * points_[tri[(exit + 1) % 3]], exit_at);
+      const Index n = neighbor_[3 * t + exit];
+      if(n == none || patch_[n] != face) return; // the segment runs along the face's border
+      previous = t;
+      t = n;
+      position = exit_at;
+    }
+  }
+
   /// The cube point of the surface point closest to `p`.
   template <class Point_3>
   Cube_point to_cube(const Point_3& p) const

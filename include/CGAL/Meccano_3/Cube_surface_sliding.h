@@ -9,6 +9,7 @@
 
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
+#include <CGAL/Meccano_3/refine_to_surface.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
 
 #include <array>
@@ -23,7 +24,10 @@ namespace Meccano_3 {
 /// moves in the face's two coordinates, a vertex on a cube edge along the edge, and stays on the
 /// surface through `Cube_surface_map::to_surface()`. The cube points of the vertices are updated as
 /// they move: they remain the mesh's volume parametrization, which a move never inverts (every
-/// tetrahedron around the vertex stays positively oriented in the cube).
+/// tetrahedron around the vertex stays positively oriented in the cube). A move is also refused when
+/// a boundary triangle around the vertex would leave the surface by more than the tolerance, measured
+/// as `refine_to_surface()` measures it: at the surface vertices it covers, where its edges cross the
+/// surface's edges, at its centroid and at the midpoints of its edges through the vertex.
 template <class K>
 class Cube_surface_sliding
 {
@@ -33,13 +37,30 @@ public:
 
   /// `cube_points[v]` is the point of vertex v on [0,1]^3; `vertex_face[v]` a cube face id it lies on
   /// (0 for inner vertices).
+  /// `positions` are the vertices' current places in the solid (updated by the optimizer),
+  /// `boundary_triangles` and `boundary_patches` the mesh's boundary with the cube face of each
+  /// triangle, `tolerance` the largest distance allowed between the boundary and the surface.
   Cube_surface_sliding(const Cube_surface_map<K>& map, std::vector<Point>& cube_points,
                        const std::vector<std::uint8_t>& vertex_face,
-                       const std::vector<std::array<std::uint32_t, 4>>& tetrahedra)
-    : map_(map), cube_(cube_points), face_(vertex_face), tetrahedra_(tetrahedra),
+                       const std::vector<std::array<std::uint32_t, 4>>& tetrahedra, const std::vector<Point>& positions,
+                       const std::vector<std::array<std::uint32_t, 3>>& boundary_triangles,
+                       const std::vector<std::uint8_t>& boundary_patches, double tolerance,
+                       Surface_error measure = Surface_error::PARAMETRIC)
+    : map_(map), cube_(cube_points), face_(vertex_face), tetrahedra_(tetrahedra), positions_(positions),
+      boundary_triangles_(boundary_triangles), boundary_patches_(boundary_patches), tolerance_(tolerance),
+      measure_(measure),
       triangle_(cube_points.size(), Cube_surface_map<K>::none), pending_(cube_points.size()),
-      star_begin_(cube_points.size() + 1, 0)
+      star_begin_(cube_points.size() + 1, 0), fan_begin_(cube_points.size() + 1, 0)
   {
+    for(const auto& t : boundary_triangles)
+      for(std::uint32_t v : t) ++fan_begin_[v + 1];
+    for(std::size_t v = 0; v < cube_.size(); ++v) fan_begin_[v + 1] += fan_begin_[v];
+    fan_.resize(fan_begin_.back());
+    {
+      std::vector<std::size_t> fill(fan_begin_.begin(), fan_begin_.end() - 1);
+      for(std::uint32_t t = 0; t < boundary_triangles.size(); ++t)
+        for(std::uint32_t v : boundary_triangles[t]) fan_[fill[v]++] = t;
+    }
     // The tetrahedra around each boundary vertex, to keep the parametrization valid.
     for(const auto& t : tetrahedra)
       for(std::uint32_t v : t)
@@ -121,6 +142,7 @@ public:
     const auto& tri = map_.triangles()[t];
     const auto& P = map_.surface_points();
     position = bary[0] * P[tri[0]] + bary[1] * P[tri[1]] + bary[2] * P[tri[2]];
+    if(!close_to_surface(v, c, position, t)) return false;
     pending_[v] = {c, t};
     return true;
   }
@@ -132,6 +154,74 @@ public:
   }
 
 private:
+  // Are the boundary triangles around v, with v at cube point c and position x, within the tolerance
+  // of the surface: the surface vertices whose cube points they cover, and phi at their centroid and
+  // at the midpoints of their edges through v?
+  bool close_to_surface(std::uint32_t v, const Point& c, const Point& x, Index hint) const
+  {
+    using namespace internal;
+    // A hint per cube face: a vertex on a cube edge has triangles on two faces.
+    std::array<Index, 7> face_hint;
+    face_hint.fill(Cube_surface_map<K>::none);
+    face_hint[map_.patches()[hint]] = hint;
+    for(std::size_t k = fan_begin_[v]; k < fan_begin_[v + 1]; ++k) {
+      const auto& t = boundary_triangles_[fan_[k]];
+      const int f = boundary_patches_[fan_[k]];
+      Point cp[3], xp[3];
+      for(int i = 0; i < 3; ++i) {
+        cp[i] = t[i] == v ? c : cube_[t[i]];
+        xp[i] = t[i] == v ? x : positions_[t[i]];
+      }
+      Vec3 normal = cross(xp[1] - xp[0], xp[2] - xp[0]);
+      const double length = norm(normal);
+      if(!(length > 0)) return false;
+      normal = (1. / length) * normal;
+      const int i = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+      const bool parametric = measure_ == Surface_error::PARAMETRIC;
+      // The error at a cube point given by its barycentric coordinates b in the triangle.
+      auto error = [&](const Point& surface_point, const std::array<double, 3>& b) {
+        const Point linear = b[0] * xp[0] + b[1] * xp[1] + b[2] * xp[2];
+        return parametric ? norm(surface_point - linear) : std::abs(dot(surface_point - linear, normal));
+      };
+      // The centroid and the midpoints of the edges through v.
+      std::array<std::array<double, 3>, 3> samples{};
+      samples[0] = {1. / 3., 1. / 3., 1. / 3.};
+      samples[1][i] = samples[1][(i + 1) % 3] = .5;
+      samples[2][i] = samples[2][(i + 2) % 3] = .5;
+      for(const auto& b : samples) {
+        const Point s = b[0] * cp[0] + b[1] * cp[1] + b[2] * cp[2];
+        std::array<double, 3> in;
+        const Index at = map_.locate(f, s, in, face_hint[f]);
+        face_hint[f] = at;
+        const auto& tri = map_.triangles()[at];
+        const auto& P = map_.surface_points();
+        if(error(in[0] * P[tri[0]] + in[1] * P[tri[1]] + in[2] * P[tri[2]], b) > tolerance_) return false;
+      }
+      // The surface vertices it covers and the crossings of its three edges (the edge opposite v keeps
+      // its crossings, but the triangle moves): where the piecewise linear error is largest.
+      const int a1 = (face_axis(f) + 1) % 3, a2 = (face_axis(f) + 2) % 3;
+      auto orient = [&](const Point& p, const Point& q, const Point& r) {
+        return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
+      };
+      const double area = orient(cp[0], cp[1], cp[2]);
+      bool close = true;
+      map_.for_each_vertex_in(f, cp[0], cp[1], cp[2], face_hint[f], [&](Index w) {
+        const Point& x = map_.cube_points()[w];
+        const double b1 = orient(cp[0], x, cp[2]) / area, b2 = orient(cp[0], cp[1], x) / area;
+        close = close && error(map_.surface_points()[w], {1. - b1 - b2, b1, b2}) <= tolerance_;
+      });
+      for(int j = 0; j < 3 && close; ++j)
+        map_.for_each_crossing(f, cp[j], cp[(j + 1) % 3], face_hint[f], [&](const Point& p, double s) {
+          std::array<double, 3> b{0., 0., 0.};
+          b[j] = 1. - s;
+          b[(j + 1) % 3] = s;
+          close = close && error(p, b) <= tolerance_;
+        });
+      if(!close) return false;
+    }
+    return true;
+  }
+
   static int on_sides(const Point& c)
   {
     int n = 0;
@@ -151,10 +241,15 @@ private:
   std::vector<Point>& cube_;
   const std::vector<std::uint8_t>& face_;
   const std::vector<std::array<std::uint32_t, 4>>& tetrahedra_;
+  const std::vector<Point>& positions_;
+  const std::vector<std::array<std::uint32_t, 3>>& boundary_triangles_;
+  const std::vector<std::uint8_t>& boundary_patches_;
+  double tolerance_;
+  Surface_error measure_;
   std::vector<Index> triangle_;
   std::vector<std::pair<Point, Index>> pending_;
-  std::vector<std::size_t> star_begin_;
-  std::vector<std::uint32_t> star_;
+  std::vector<std::size_t> star_begin_, fan_begin_;
+  std::vector<std::uint32_t> star_, fan_;
 };
 
 } // namespace Meccano_3

@@ -20,6 +20,7 @@ namespace internal_np {
 #define CGAL_MECCANO_3_PARAMETERS(X)                                                                  \
   X(tolerance)                                                                                        \
   X(relative_tolerance)                                                                               \
+  X(surface_error)                                                                                    \
   X(meccano_center)                                                                                   \
   X(meccano_size)                                                                                     \
   X(meccano_axes)                                                                                     \

@@ -12,6 +12,7 @@
 #include <CGAL/Meccano_3/Error_code.h>
 #include <CGAL/Meccano_3/Nested_tetrahedral_mesh.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
+#include <CGAL/Meccano_3/internal/distance_to_triangle.h>
 
 #include <algorithm>
 #include <array>
@@ -25,18 +26,21 @@ namespace CGAL {
 namespace Meccano_3 {
 
 /// \ingroup PkgMeccano3Ref
-/// How the approximation of the surface by the image of a boundary face F is measured.
+/// How the approximation of the surface by the image of a boundary face F is measured, F's vertices
+/// being mapped by phi and F's image being the triangle L_F(F) of their images.
 enum class Surface_error
 {
-  /// The distance from each surface vertex p whose cube point lies in F to the triangle phi(F) (the
-  /// images of F's vertices), and at F's edge midpoints m the distance from phi(m) to the plane of
-  /// phi(F) at the middle of the image edge: how far apart the surface and the mapped boundary are,
-  /// which is what the Hausdorff distance sees.
-  GEOMETRIC,
-  /// The reference definition: |p - L_F(phi^-1(p))| where L_F interpolates phi linearly on F, and
-  /// |phi(m) - L_F(m)| at F's edge midpoints. It also bounds the tangential error of the
-  /// parametrization, so it refines more.
-  PARAMETRIC
+  /// The largest |phi(x) - L_F(x)| over F, where L_F interpolates phi linearly on F: phi is piecewise
+  /// linear, so this maximum is attained at the surface vertices whose cube points lie in F and where
+  /// F's edges cross the surface's edges, and both are measured (F's edge midpoints too). As every
+  /// point of the mesh boundary, L_F(x), is that close to the surface point phi(x) and conversely, the
+  /// largest value over the boundary faces bounds the two-sided Hausdorff distance between the mesh
+  /// boundary and the surface. The reference definition, with the crossings added.
+  PARAMETRIC,
+  /// Only the heights of the same points over the plane of L_F(F): the tangential part of the
+  /// parametrization's error is not counted. Refines less on smooth surfaces, but across sharp creases
+  /// the boundary can then stray from the surface by more than the tolerance.
+  GEOMETRIC
 };
 
 /// \ingroup PkgMeccano3Ref
@@ -44,7 +48,7 @@ enum class Surface_error
 struct Surface_refinement_options
 {
   double tolerance = 0.;            ///< absolute, in the surface's units (required, > 0)
-  Surface_error measure = Surface_error::GEOMETRIC;
+  Surface_error measure = Surface_error::PARAMETRIC;
   /// No tetrahedron is bisected beyond this level (three levels halve the size; the coordinates of
   /// the nested mesh stay exact in doubles up to level 156).
   int max_level = 150;
@@ -103,20 +107,21 @@ public:
       descend_points();
       const std::size_t marked = evaluate_faces(new_from);
       new_from = end;
-      if(marked == 0) break;
+      if(marked == 0) {
+        // The other limits bisect too, and a bisected face can be farther from the surface than its
+        // parent: what they create is measured in the next round.
+        refine_interior();
+        if(options_.split_cube_edge_wedges) split_wedges();
+        if(options_.max_level_jump > 0) limit_level_jumps();
+        if(mesh_.element_index_end() == end) break;
+        continue;
+      }
       if(mesh_.number_of_leaves() + 2 * marked > options_.max_tetrahedra) {
         report.status = Error_code::REFINEMENT_LIMIT_REACHED;
         report.message = "more than " + std::to_string(options_.max_tetrahedra) + " tetrahedra would be needed";
         break;
       }
       mesh_.refine(marked_);
-    }
-    if(report.status == Error_code::SUCCESS) {
-      refine_interior();
-      if(options_.split_cube_edge_wedges) split_wedges();
-      if(options_.max_level_jump > 0) limit_level_jumps();
-      descend_points();
-      evaluate_faces(new_from);
     }
     measure(report);
     if(report.status == Error_code::SUCCESS && report.max_error > options_.tolerance) {
@@ -276,6 +281,11 @@ private:
     if(geometric) {
       for(const std::size_t* it = first; it != last; ++it)
         error = std::max(error, distance_to_triangle(map_.surface_points()[*it], q[0], q[1], q[2]));
+      // Where phi bends along F's edges (crossings with the surface's edges): with the vertices inside,
+      // the points where the surface is farthest from the plane of phi(F).
+      for(int k = 0; k < 3 && length > 0; ++k)
+        map_.for_each_crossing(f, mesh_.point(v[k]), mesh_.point(v[(k + 1) % 3]), image_of[k]->triangle,
+                               [&](const Vec3& p, double) { error = std::max(error, std::abs(dot(p - q[k], normal))); });
     } else {
       const std::array<double, 2> a = on_face(f, mesh_.point(v[0])), b = on_face(f, mesh_.point(v[1])),
                                   c = on_face(f, mesh_.point(v[2]));
@@ -285,6 +295,13 @@ private:
         const double l0 = orient2(p, b, c) / area, l1 = orient2(a, p, c) / area, l2 = 1. - l0 - l1;
         error = std::max(error, norm(map_.surface_points()[*it] - (l0 * q[0] + l1 * q[1] + l2 * q[2])));
       }
+      // And at the crossings of F's edges with the surface's edges, where phi - L_F is largest along
+      // the edges: with the vertices inside, the maximum over F of the piecewise linear |phi - L_F|.
+      for(int k = 0; k < 3; ++k)
+        map_.for_each_crossing(f, mesh_.point(v[k]), mesh_.point(v[(k + 1) % 3]), image_of[k]->triangle,
+                               [&](const Vec3& p, double s) {
+                                 error = std::max(error, norm(p - ((1. - s) * q[k] + s * q[(k + 1) % 3])));
+                               });
     }
     for(int k = 0; k < 3; ++k) {
       const auto& x = mesh_.point(v[k]);
@@ -294,31 +311,6 @@ private:
       error = std::max(error, geometric && length > 0 ? std::abs(dot(gap, normal)) : norm(gap));
     }
     return error;
-  }
-
-  static double distance_to_triangle(const internal::Vec3& p, const internal::Vec3& a, const internal::Vec3& b,
-                                     const internal::Vec3& c)
-  {
-    using namespace internal;
-    // Ericson, Real-Time Collision Detection, 5.1.5: the closest point by Voronoi regions.
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-    if(d1 <= 0 && d2 <= 0) return norm(ap);
-    const Vec3 bp = p - b;
-    const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-    if(d3 >= 0 && d4 <= d3) return norm(bp);
-    const double vc = d1 * d4 - d3 * d2;
-    if(vc <= 0 && d1 >= 0 && d3 <= 0) return norm(p - (a + (d1 / (d1 - d3)) * ab));
-    const Vec3 cp = p - c;
-    const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-    if(d6 >= 0 && d5 <= d6) return norm(cp);
-    const double vb = d5 * d2 - d1 * d6;
-    if(vb <= 0 && d2 >= 0 && d6 <= 0) return norm(p - (a + (d2 / (d2 - d6)) * ac));
-    const double va = d3 * d6 - d5 * d4;
-    if(va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-      return norm(p - (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b)));
-    const double denominator = 1. / (va + vb + vc);
-    return norm(p - (a + (vb * denominator) * ab + (vc * denominator) * ac));
   }
 
   // Measures the boundary faces of the leaves of index >= new_from (the new ones: the others are

@@ -68,6 +68,7 @@ struct Untangling_report
   int colours = 0;
   std::vector<std::size_t> inverted_per_sweep;
   std::vector<double> min_quality_per_sweep;
+  std::vector<std::size_t> moved_per_sweep; ///< vertices the sweep visited
   double seconds = 0;
 };
 
@@ -294,6 +295,7 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
       sigma_abs += std::abs(sg);
     }
     const double eps = options.relative_epsilon * sigma_abs / double(e - b);
+    const double square_size = std::pow(sigma_abs / double(e - b), 2.); // (edge length^3)^2
     const double delta = sigma_min < eps ? std::sqrt(eps * (eps - sigma_min)) : 0.;
     auto objective = [&](const Vec3& x, Vec3* g, double (*H)[3]) {
       if(g) {
@@ -335,6 +337,7 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
       // Backtracking line search on the objective.
       double alpha = 1.;
       bool moved = false;
+      Vec3 step_taken{0., 0., 0.};
       for(int k = 0; k < 12; ++k, alpha *= 0.5) {
         Vec3 x;
         if(slides) {
@@ -343,15 +346,15 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
           x = points[v] + alpha * direction;
         }
         if(objective(x, nullptr, nullptr) < value) {
+          step_taken = x - points[v];
           points[v] = x;
           if(slides) sliding->commit(v);
           moved = true;
           break;
         }
       }
-      if(!moved) return;
-      const double length2 = slides ? 0. : dot(alpha * direction, alpha * direction);
-      if(!slides && length2 < 1e-24 * (sigma_abs / double(e - b))) return;
+      // Converged: no descent, or a step below a millionth of the star's size.
+      if(!moved || dot(step_taken, step_taken) < 1e-12 * std::cbrt(square_size)) return;
     }
   };
 
@@ -368,10 +371,12 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
           for(std::uint32_t v : t) active[v] = 1;
     }
     ++report.sweeps;
+    std::size_t visited = 0;
     for(const auto& vertices : classes) {
       batch.clear();
       for(std::uint32_t v : vertices)
         if(active[v]) batch.push_back(v);
+      visited += batch.size();
 #ifdef CGAL_LINKED_WITH_TBB
       if(options.parallel && batch.size() > 256) {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.size(), 64),
@@ -387,6 +392,7 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
     const std::size_t previous_inverted = inverted;
     measure(inverted, min_q, mean_q);
     report.inverted_per_sweep.push_back(inverted);
+    report.moved_per_sweep.push_back(visited);
     report.min_quality_per_sweep.push_back(min_q);
     const bool slow = inverted >= previous_inverted && min_q - previous_min < options.stop_improvement &&
                       mean_q - previous_mean < options.stop_improvement;

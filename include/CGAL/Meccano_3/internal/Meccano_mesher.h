@@ -36,6 +36,7 @@ struct Meccano_settings
 {
   double tolerance = 0;              // absolute; 0: relative_tolerance times the bounding-box diagonal
   double relative_tolerance = 0.001;
+  Surface_error surface_error = Surface_error::PARAMETRIC;
   boost::optional<std::array<double, 3>> center;
   boost::optional<double> size;
   boost::optional<std::array<std::array<double, 3>, 3>> axes;
@@ -46,6 +47,14 @@ struct Meccano_settings
   bool boundary_sliding = true;
   int repair_rounds = 3;
   double quality_power = 6.;  // p of the last sweeps, which raise the minimum quality
+  // With the GEOMETRIC measure, which only bounds heights, the refinement and the sliding aim at this
+  // fraction of the tolerance (the PARAMETRIC one bounds the Hausdorff distance itself).
+  double geometric_margin = 0.85;
+
+  double internal_tolerance(double tolerance) const
+  {
+    return surface_error == Surface_error::GEOMETRIC ? geometric_margin * tolerance : tolerance;
+  }
 };
 
 // The meccano mesh while it is built: the leaves of the nested mesh, their positions in the solid
@@ -146,7 +155,8 @@ private:
     r.tolerance = settings_.tolerance > 0 ? settings_.tolerance : settings_.relative_tolerance * r.bounding_box_diagonal;
     r.seconds_of(Meccano_stage::REFINEMENT) = timed([&] {
       Surface_refinement_options options;
-      options.tolerance = r.tolerance;
+      options.tolerance = settings_.internal_tolerance(r.tolerance);
+      options.measure = settings_.surface_error;
       options.max_level = settings_.max_level;
       options.max_tetrahedra = settings_.max_tetrahedra;
       r.refinement = refine_to_surface(nested_, map, options);
@@ -209,21 +219,30 @@ private:
       for(std::size_t v = 0; v < freedom.size(); ++v)
         if(volume.leaves.vertex_face[v]) freedom[v] = Vertex_freedom::FIXED;
       r.untangling = untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, options);
-      if(!settings_.boundary_sliding) return;
-      auto slide = [&](const Untangling_options& o) {
-        Cube_surface_sliding<K> sliding(map, volume.cube_points, volume.leaves.vertex_face, volume.leaves.tetrahedra);
+      r.sliding = r.untangling;
+      auto run = [&](const Untangling_options& o) {
+        if(!settings_.boundary_sliding) {
+          freedom.assign(volume.positions.size(), Vertex_freedom::FREE);
+          for(std::size_t v = 0; v < freedom.size(); ++v)
+            if(volume.leaves.vertex_face[v]) freedom[v] = Vertex_freedom::FIXED;
+          return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, o);
+        }
+        Cube_surface_sliding<K> sliding(map, volume.cube_points, volume.leaves.vertex_face, volume.leaves.tetrahedra,
+                                        volume.positions, volume.leaves.boundary_triangles,
+                                        volume.leaves.boundary_patches, settings_.internal_tolerance(r.tolerance),
+                                        settings_.surface_error);
         return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, sliding.freedom(), o, &sliding);
       };
-      options.full_sweeps = 1;
-      r.sliding = slide(options);
-      options.full_sweeps = 0; // from now on, only around the worst tetrahedra
+      options.full_sweeps = 1; // one sweep over every vertex with the boundary free, then the worst only
+      if(settings_.boundary_sliding) r.sliding = run(options);
+      options.full_sweeps = 0;
       while(r.sliding.inverted_after > 0 && r.repair_rounds < settings_.repair_rounds) {
         ++r.repair_rounds;
         bisect_inverted(map, volume);
-        accumulate(r.sliding, slide(options));
+        accumulate(r.sliding, run(options));
       }
       options.power = settings_.quality_power;
-      accumulate(r.sliding, slide(options));
+      accumulate(r.sliding, run(options));
     });
     r.inverted_after_optimization = inverted(volume);
     done(Meccano_stage::OPTIMIZATION);
@@ -238,6 +257,7 @@ private:
     total.inverted_per_sweep.insert(total.inverted_per_sweep.end(), more.inverted_per_sweep.begin(), more.inverted_per_sweep.end());
     total.min_quality_per_sweep.insert(total.min_quality_per_sweep.end(), more.min_quality_per_sweep.begin(),
                                        more.min_quality_per_sweep.end());
+    total.moved_per_sweep.insert(total.moved_per_sweep.end(), more.moved_per_sweep.begin(), more.moved_per_sweep.end());
     total.seconds += more.seconds;
   }
 

@@ -1,0 +1,197 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// meccano_mesh_3 end to end: a valid mesh within the tolerance of the input, boundary facets carrying
+// the six patch ids, a valid parametrization with the same connectivity, a consistent C3T3; errors for
+// bad input; named parameters and the visitor; determinism.
+
+#include "meccano_test_data.h"
+
+#include <CGAL/Meccano_3/Tetrahedron_soup.h>
+#include <CGAL/Meccano_3/mesh_quality.h>
+#include <CGAL/meccano_mesh_3.h>
+
+#include <boost/unordered_map.hpp>
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace {
+
+using namespace meccano_test;
+namespace M3 = CGAL::Meccano_3;
+using C3T3 = M3::Default_mesh_complex_3<K>::type;
+
+struct Meshed
+{
+  M3::Meccano_result result;
+  C3T3 c3t3;
+  M3::Tetrahedron_soup<Point> soup, cube;
+};
+
+std::unique_ptr<Meshed> mesh(const Mesh& surface, double relative_tolerance)
+{
+  auto m = std::make_unique<Meshed>();
+  boost::unordered_map<C3T3::Vertex_handle, Point> cube_of;
+  m->result = CGAL::meccano_mesh_3(surface, m->c3t3,
+                                   M3::parameters::relative_tolerance(relative_tolerance)
+                                     .parametrization_map(boost::make_assoc_property_map(cube_of)));
+  if(!m->result.success()) return m;
+  boost::unordered_map<C3T3::Vertex_handle, std::uint32_t> index;
+  M3::c3t3_to_tetrahedron_soup(m->c3t3, m->soup, &index);
+  m->cube = m->soup;
+  EXPECT_EQ(cube_of.size(), index.size());
+  for(const auto& [v, i] : index) m->cube.points[i] = cube_of.at(v);
+  return m;
+}
+
+// Everything the method promises about a successful run.
+void expect_valid(const Meshed& m, const Mesh& surface, const std::string& name, double min_quality)
+{
+  const M3::Meccano_result& r = m.result;
+  ASSERT_TRUE(r.success()) << name << ": " << r.message;
+  // The mesh: every tetrahedron positively oriented (exact predicate), quality bounds.
+  const M3::Mesh_quality q = M3::measure_mesh_quality(m.soup.points, m.soup.tetrahedra);
+  EXPECT_EQ(q.tetrahedra, r.tetrahedra) << name;
+  EXPECT_EQ(q.inverted, 0u) << name;
+  EXPECT_EQ(q.degenerate, 0u) << name;
+  EXPECT_GE(q.min_mean_ratio, min_quality) << name;
+  EXPECT_EQ(r.inverted_after_optimization, 0u) << name;
+  // The C3T3: a valid data structure, all cells in subdomain 1, the boundary in the complex with the
+  // six cube face ids.
+  EXPECT_TRUE(m.c3t3.triangulation().tds().is_valid()) << name;
+  EXPECT_EQ(m.c3t3.number_of_cells_in_complex(), r.tetrahedra) << name;
+  EXPECT_EQ(m.c3t3.number_of_facets_in_complex(), r.boundary_triangles) << name;
+  for(auto c = m.c3t3.cells_in_complex_begin(); c != m.c3t3.cells_in_complex_end(); ++c) EXPECT_EQ(c->subdomain_index(), 1);
+  std::set<int> patches(m.soup.boundary_patches.begin(), m.soup.boundary_patches.end());
+  EXPECT_EQ(patches, (std::set<int>{1, 2, 3, 4, 5, 6})) << name;
+  const M3::Boundary_check b = M3::check_boundary(m.soup.points.size(), m.soup.tetrahedra);
+  EXPECT_TRUE(b.closed() && b.manifold()) << name;
+  EXPECT_EQ(b.components, 1u) << name;
+  EXPECT_EQ(b.boundary_triangles, m.soup.boundary_triangles.size()) << name;
+  // The boundary within the tolerance of the input, both ways.
+  const double distance = M3::two_sided_Hausdorff_distance(m.soup.points, m.soup.boundary_triangles, surface, 40000);
+  EXPECT_LE(distance, r.tolerance) << name;
+  // The parametrization: in the unit cube, boundary vertices on its boundary with the right face,
+  // same tetrahedra, none inverted.
+  const M3::Mesh_quality pq = M3::measure_mesh_quality(m.cube.points, m.cube.tetrahedra);
+  EXPECT_EQ(pq.inverted + pq.degenerate, 0u) << name << ": the parametrization is a valid mesh of the cube";
+  std::vector<char> on_boundary(m.cube.points.size(), 0);
+  for(std::size_t t = 0; t < m.cube.boundary_triangles.size(); ++t) {
+    const int f = m.cube.boundary_patches[t];
+    const int axis = (f - 1) / 2;
+    const double side = f % 2 ? 1. : 0.;
+    for(auto v : m.cube.boundary_triangles[t]) {
+      on_boundary[v] = 1;
+      EXPECT_EQ(CGAL::to_double(m.cube.points[v][axis]), side) << name;
+    }
+  }
+  for(std::size_t v = 0; v < m.cube.points.size(); ++v)
+    for(int k = 0; k < 3; ++k) {
+      const double x = CGAL::to_double(m.cube.points[v][k]);
+      if(on_boundary[v]) EXPECT_TRUE(x >= 0 && x <= 1) << name;
+      else EXPECT_TRUE(x > 0 && x < 1) << name << ": inner vertices are inside the cube";
+    }
+}
+
+TEST(MeccanoMesh3, GeneratedShapes)
+{
+  const std::pair<const char*, Soup> shapes[] = {{"sphere", icosphere(3)},
+                                                 {"ellipsoid", ellipsoid(3, 2., 1., 0.5)},
+                                                 {"star blob", star_blob(4)},
+                                                 {"box", box(4)}};
+  for(const auto& [name, soup] : shapes) {
+    const Mesh surface = accepted(soup);
+    const auto m = mesh(surface, 0.003);
+    expect_valid(*m, surface, name, 0.2);
+  }
+}
+
+TEST(MeccanoMesh3, SmallDataModels)
+{
+  for(const char* name : {"blobby.off", "bear_bis.off", "cube-meshed.off", "octahedron.off"}) {
+    const Mesh surface = accepted_file(name);
+    const auto m = mesh(surface, 0.002);
+    expect_valid(*m, surface, name, 0.15);
+  }
+}
+
+TEST(MeccanoMesh3, BadInputIsAnErrorAndNothingElse)
+{
+  C3T3 c3t3;
+  const Mesh torus_mesh = [] {
+    Mesh m;
+    const Soup t = torus(2., 0.5, 24, 12);
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(t.points, t.polygons, m);
+    return m;
+  }();
+  const auto r = CGAL::meccano_mesh_3(torus_mesh, c3t3);
+  EXPECT_EQ(r.status, M3::Error_code::NONZERO_GENUS);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
+  EXPECT_EQ(c3t3.triangulation().number_of_vertices(), 0u);
+  const Mesh sphere = accepted(icosphere(2));
+  EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::relative_tolerance(-1.)).status,
+            M3::Error_code::INVALID_PARAMETER);
+  EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::meccano_center(std::array<double, 3>{5., 0., 0.})).status,
+            M3::Error_code::PLACEMENT_FAILED);
+  EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::relative_tolerance(1e-3).max_level(6)).status,
+            M3::Error_code::REFINEMENT_LIMIT_REACHED);
+  EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
+}
+
+TEST(MeccanoMesh3, OptionsVisitorAndDeterminism)
+{
+  const Mesh surface = accepted(star_blob(3));
+  std::vector<M3::Meccano_stage> stages;
+  M3::Cube_surface_map<K> map;
+  C3T3 a, b;
+  const auto visitor = [&](M3::Meccano_stage s, const M3::Meccano_result&) { stages.push_back(s); };
+  const auto ra = CGAL::meccano_mesh_3(surface, a,
+                                       M3::parameters::tolerance(0.01).visitor(visitor).surface_map_output(&map).max_sweeps(20));
+  ASSERT_TRUE(ra.success()) << ra.message;
+  EXPECT_DOUBLE_EQ(ra.tolerance, 0.01);
+  ASSERT_EQ(stages.size(), std::size_t(M3::Meccano_stage::NUMBER_OF_STAGES));
+  for(std::size_t i = 0; i < stages.size(); ++i) EXPECT_EQ(int(stages[i]), int(i));
+  EXPECT_FALSE(map.triangles().empty());
+  EXPECT_GT(ra.total_seconds, 0.);
+  // The same input and options give the same mesh, bit for bit.
+  const auto rb = CGAL::meccano_mesh_3(surface, b, M3::parameters::tolerance(0.01).max_sweeps(20));
+  M3::Tetrahedron_soup<Point> sa, sb;
+  M3::c3t3_to_tetrahedron_soup(a, sa);
+  M3::c3t3_to_tetrahedron_soup(b, sb);
+  EXPECT_EQ(sa.points, sb.points);
+  EXPECT_EQ(sa.tetrahedra, sb.tetrahedra);
+  EXPECT_EQ(sa.boundary_patches, sb.boundary_patches);
+  // The vertex point map and fixed axes are taken.
+  C3T3 c;
+  const auto rc = CGAL::meccano_mesh_3(surface, c,
+                                       M3::parameters::vertex_point_map(get(CGAL::vertex_point, surface))
+                                         .principal_axes(false)
+                                         .boundary_sliding(false)
+                                         .relative_tolerance(0.004));
+  ASSERT_TRUE(rc.success()) << rc.message;
+  EXPECT_EQ(rc.placement.axes[0], (std::array<double, 3>{1., 0., 0.}));
+  EXPECT_EQ(rc.sliding.inverted_before, rc.untangling.inverted_before) << "no sliding phase";
+}
+
+// The corpus: every closed genus-zero model of CGAL's data set (label `large`).
+class GenusZeroModelMesh : public testing::TestWithParam<std::string>
+{};
+
+TEST_P(GenusZeroModelMesh, MeshedWithinToleranceAndValid)
+{
+  const Mesh surface = accepted_file(GetParam());
+  const auto m = mesh(surface, 0.001);
+  expect_valid(*m, surface, GetParam(), 0.15);
+}
+
+INSTANTIATE_TEST_SUITE_P(CGALData, GenusZeroModelMesh, testing::ValuesIn(genus_zero_models()),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           std::string n = info.param;
+                           for(char& c : n)
+                             if(!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+} // namespace

@@ -1,0 +1,166 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The surface half of the meccano: placement, the partition into six patches compatible with the
+// cube, and the face maps, with every check, on CGAL's closed genus-zero models and generated shapes.
+
+#include "meccano_test_data.h"
+
+#include <CGAL/Meccano_3/Cube_surface_map.h>
+#include <CGAL/Meccano_3/Meccano_placement.h>
+#include <CGAL/Meccano_3/Surface_partition.h>
+#include <CGAL/Meccano_3/internal/cube_topology.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+
+using namespace meccano_test;
+namespace M3 = CGAL::Meccano_3;
+using namespace CGAL::Meccano_3::internal; // Vec3 and its operators
+
+// Partitions and maps `m` and checks everything the map promises.
+void expect_partition_and_maps(const Mesh& m, const std::string& name)
+{
+  const M3::Meccano_placement placement = M3::place_meccano<K>(m);
+  ASSERT_GT(placement.size, 0.) << name;
+  const CGAL::Side_of_triangle_mesh<Mesh, K> inside(m);
+  EXPECT_EQ(inside(Point(placement.center[0], placement.center[1], placement.center[2])), CGAL::ON_BOUNDED_SIDE) << name;
+
+  const Arrays a = arrays_of(m);
+  M3::Partition_options options;
+  options.axes = placement.axes;
+  M3::Surface_partition partition;
+  const M3::Partition_report report = M3::partition_surface(a.points, a.triangles, partition, options);
+  ASSERT_EQ(report.status, M3::Error_code::SUCCESS) << name << ": " << report.message;
+  ASSERT_TRUE(report.check.compatible) << name << ": " << report.check.problem;
+  for(std::size_t c : report.check.patch_components) EXPECT_EQ(c, 1u) << name;
+  EXPECT_EQ(report.check.corner_vertices, 8u) << name;
+  EXPECT_GE(partition.triangles.size(), a.triangles.size()) << name;
+
+  // The partition, checked again independently of the report.
+  M3::internal::Triangle_surface s;
+  s.points = partition.points;
+  s.triangles = partition.triangles;
+  ASSERT_TRUE(s.build_adjacency()) << name << ": the refined triangulation is a closed manifold";
+  EXPECT_TRUE(M3::check_partition(s, partition.patch).compatible) << name;
+
+  M3::Cube_surface_map<K> map;
+  const M3::Face_map_report maps = map.build(partition);
+  ASSERT_EQ(maps.status, M3::Error_code::SUCCESS) << name << ": " << maps.message;
+  EXPECT_EQ(maps.non_positive_triangles, 0u) << name;
+  EXPECT_LT(maps.max_area_defect, 1e-9) << name << ": the six parameter triangulations tile the six squares";
+  EXPECT_LT(maps.border_discrepancy, 1e-12) << name << ": both patches put a shared border at the same points";
+
+  // Every vertex on the boundary of [0,1]^3 on its patch's face; the two ends of an edge between two
+  // patches on the cube edge of their faces.
+  const auto& cube = map.cube_points();
+  for(std::size_t t = 0; t < map.triangles().size(); ++t) {
+    const int f = map.patches()[t];
+    for(auto v : map.triangles()[t]) EXPECT_EQ(cube[v][M3::internal::face_axis(f)], double(M3::internal::face_side(f))) << name;
+  }
+  M3::internal::Triangle_surface adjacency;
+  adjacency.points = map.surface_points();
+  adjacency.triangles = map.triangles();
+  ASSERT_TRUE(adjacency.build_adjacency());
+  std::size_t border_edges = 0, off_edge = 0;
+  for(std::uint32_t h = 0; h < adjacency.opposite.size(); ++h) {
+    const int f = map.patches()[h / 3], g = map.patches()[adjacency.opposite[h] / 3];
+    if(f == g) continue;
+    ++border_edges;
+    for(auto v : {adjacency.source(h), adjacency.target(h)})
+      off_edge += cube[v][M3::internal::face_axis(f)] != M3::internal::face_side(f) ||
+                  cube[v][M3::internal::face_axis(g)] != M3::internal::face_side(g);
+  }
+  EXPECT_GT(border_edges, 0u) << name;
+  EXPECT_EQ(off_edge, 0u) << name << ": the shared borders lie on the cube edges of both faces";
+
+  // phi and its inverse: both ways at every vertex, and cube -> surface -> cube at random points.
+  double worst_forward = 0, worst_inverse = 0, scale = 0;
+  for(const auto& p : map.surface_points()) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  for(std::size_t v = 0; v < cube.size(); v += 3) {
+    int f = 0;
+    for(int axis = 0; axis < 3 && f == 0; ++axis)
+      if(cube[v][axis] == 0. || cube[v][axis] == 1.) f = M3::internal::face_id(axis, cube[v][axis] == 1.);
+    const auto p = map.to_surface(f, cube[v]);
+    worst_forward = std::max(worst_forward, M3::internal::norm(p - map.surface_points()[v]));
+    const auto& q = map.surface_points()[v];
+    const M3::Cube_point c = map.to_cube(Point(q[0], q[1], q[2]));
+    worst_inverse = std::max(worst_inverse, M3::internal::norm(c.point - cube[v]));
+  }
+  EXPECT_LT(worst_forward, 1e-9 * scale) << name;
+  EXPECT_LT(worst_inverse, 1e-9) << name;
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(0.01, 0.99);
+  double worst_round_trip = 0;
+  for(int k = 0; k < 200; ++k) {
+    const int f = 1 + k % 6;
+    Vec3 c;
+    c[M3::internal::face_axis(f)] = M3::internal::face_side(f);
+    c[(M3::internal::face_axis(f) + 1) % 3] = unit(random);
+    c[(M3::internal::face_axis(f) + 2) % 3] = unit(random);
+    const auto p = map.to_surface(f, c);
+    const M3::Cube_point back = map.to_cube(Point(p[0], p[1], p[2]));
+    worst_round_trip = std::max(worst_round_trip, M3::internal::norm(back.point - c));
+  }
+  // The closest point of a point on the surface is itself, up to the AABB tree's rounding.
+  EXPECT_LT(worst_round_trip, 1e-6) << name;
+}
+
+class GenusZeroModel : public testing::TestWithParam<std::string>
+{};
+
+TEST_P(GenusZeroModel, PartitionedAndMapped) { expect_partition_and_maps(accepted_file(GetParam()), GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(CGALData, GenusZeroModel, testing::ValuesIn(genus_zero_models()),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           std::string n = info.param;
+                           for(char& c : n)
+                             if(!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+TEST(SurfacePartition, GeneratedShapes)
+{
+  expect_partition_and_maps(accepted(icosphere(4)), "sphere");
+  expect_partition_and_maps(accepted(ellipsoid(4, 3., 1., 0.5)), "ellipsoid");
+  expect_partition_and_maps(accepted(star_blob(4)), "star blob");
+  expect_partition_and_maps(accepted(box(6)), "box");
+}
+
+TEST(SurfacePartition, ChecksRefuseIncompatibleLabels)
+{
+  const Mesh m = accepted(icosphere(3));
+  M3::internal::Triangle_surface s;
+  const Arrays a = arrays_of(m);
+  s.points.assign(a.points.begin(), a.points.end());
+  s.triangles = a.triangles;
+  ASSERT_TRUE(s.build_adjacency());
+  // One patch only.
+  EXPECT_FALSE(M3::check_partition(s, std::vector<std::uint8_t>(s.triangles.size(), 1)).compatible);
+  // Central projection onto the axes is compatible; swapping two opposite labels is not (the cube's
+  // cyclic order at the corners breaks).
+  std::vector<std::uint8_t> label(s.triangles.size());
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+    const Vec3 d = s.points[s.triangles[f][0]] + s.points[s.triangles[f][1]] + s.points[s.triangles[f][2]];
+    int axis = 0;
+    for(int k = 1; k < 3; ++k)
+      if(std::abs(d[k]) > std::abs(d[axis])) axis = k;
+    label[f] = static_cast<std::uint8_t>(M3::internal::face_id(axis, d[axis] > 0));
+  }
+  EXPECT_TRUE(M3::check_partition(s, label).compatible);
+  std::vector<std::uint8_t> swapped = label;
+  for(auto& l : swapped) l = l == 1 ? 2 : l == 2 ? 1 : l;
+  const M3::Partition_check c = M3::check_partition(s, swapped);
+  EXPECT_FALSE(c.compatible);
+  EXPECT_FALSE(c.problem.empty());
+  // Merging two adjacent patches leaves opposite patches in contact.
+  std::vector<std::uint8_t> merged = label;
+  for(auto& l : merged) l = l == 3 ? 1 : l;
+  EXPECT_FALSE(M3::check_partition(s, merged).compatible);
+}
+
+} // namespace

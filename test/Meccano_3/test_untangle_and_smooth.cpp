@@ -1,0 +1,191 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Simultaneous untangling and smoothing on hand-made tangled meshes.
+
+#include <CGAL/Meccano_3/mesh_quality.h>
+#include <CGAL/Meccano_3/untangle_and_smooth.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+namespace {
+
+namespace M3 = CGAL::Meccano_3;
+using Vec3 = std::array<double, 3>;
+using Tet = std::array<std::uint32_t, 4>;
+
+// The Kuhn triangulation of an n x n x n grid of unit cubes, positively oriented.
+struct Grid
+{
+  std::vector<Vec3> points;
+  std::vector<Tet> tetrahedra;
+  std::vector<char> boundary;
+  std::size_t n;
+
+  explicit Grid(std::size_t size) : n(size)
+  {
+    auto id = [&](std::size_t i, std::size_t j, std::size_t k) { return std::uint32_t((k * (n + 1) + j) * (n + 1) + i); };
+    for(std::size_t k = 0; k <= n; ++k)
+      for(std::size_t j = 0; j <= n; ++j)
+        for(std::size_t i = 0; i <= n; ++i) {
+          points.push_back({double(i), double(j), double(k)});
+          boundary.push_back(i == 0 || j == 0 || k == 0 || i == n || j == n || k == n);
+        }
+    const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for(std::size_t k = 0; k < n; ++k)
+      for(std::size_t j = 0; j < n; ++j)
+        for(std::size_t i = 0; i < n; ++i)
+          for(const auto& p : perms) {
+            std::size_t c[3] = {i, j, k}, a[3] = {i, j, k}, b[3] = {i, j, k};
+            a[p[0]] += 1;
+            a[p[1]] += 1;
+            b[p[0]] += 1;
+            Tet t{id(c[0], c[1], c[2]), id(i + 1, j + 1, k + 1), id(a[0], a[1], a[2]), id(b[0], b[1], b[2])};
+            if(M3::mean_ratio(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0) std::swap(t[2], t[3]);
+            tetrahedra.push_back(t);
+          }
+  }
+
+  std::vector<M3::Vertex_freedom> freedom() const
+  {
+    std::vector<M3::Vertex_freedom> f(points.size(), M3::Vertex_freedom::FREE);
+    for(std::size_t v = 0; v < f.size(); ++v)
+      if(boundary[v]) f[v] = M3::Vertex_freedom::FIXED;
+    return f;
+  }
+};
+
+M3::Mesh_quality quality(const std::vector<Vec3>& points, const std::vector<Tet>& tetrahedra)
+{
+  std::vector<CGAL::Epick::Point_3> p;
+  for(const auto& x : points) p.emplace_back(x[0], x[1], x[2]);
+  return M3::measure_mesh_quality(p, tetrahedra);
+}
+
+TEST(UntangleAndSmooth, OneVertexPushedThroughItsStar)
+{
+  Grid g(4);
+  const std::uint32_t v = (2 * 5 + 2) * 5 + 2; // the centre (2, 2, 2)
+  g.points[v] = {3.7, 2.1, 1.2};                // beyond its neighbours
+  const auto before = quality(g.points, g.tetrahedra);
+  ASSERT_GT(before.inverted, 0u);
+  const auto fixed_points = g.points;
+  const M3::Untangling_report r = M3::untangle_and_smooth(g.points, g.tetrahedra, g.freedom());
+  EXPECT_EQ(r.inverted_before, before.inverted);
+  EXPECT_EQ(r.inverted_after, 0u);
+  const auto after = quality(g.points, g.tetrahedra);
+  EXPECT_EQ(after.inverted + after.degenerate, 0u);
+  EXPECT_GT(after.min_mean_ratio, 0.5);
+  for(std::size_t w = 0; w < g.points.size(); ++w)
+    if(g.boundary[w]) EXPECT_EQ(g.points[w], fixed_points[w]) << "fixed vertices do not move";
+}
+
+TEST(UntangleAndSmooth, RandomlyTangledGrid)
+{
+  Grid g(6);
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> shake(-0.75, 0.75);
+  for(std::size_t v = 0; v < g.points.size(); ++v)
+    if(!g.boundary[v])
+      for(double& x : g.points[v]) x += shake(random);
+  const auto before = quality(g.points, g.tetrahedra);
+  ASSERT_GT(before.inverted, 50u);
+  M3::Untangling_options options;
+  options.max_sweeps = 60;
+  const M3::Untangling_report r = M3::untangle_and_smooth(g.points, g.tetrahedra, g.freedom(), options);
+  EXPECT_EQ(r.inverted_after, 0u);
+  const auto after = quality(g.points, g.tetrahedra);
+  EXPECT_EQ(after.inverted + after.degenerate, 0u);
+  EXPECT_GT(after.min_mean_ratio, 0.4);
+  EXPECT_GT(after.mean_mean_ratio, 0.7);
+  EXPECT_EQ(r.inverted_per_sweep.size(), std::size_t(r.sweeps));
+  EXPECT_NEAR(r.min_quality_after, after.min_mean_ratio, 1e-12);
+}
+
+TEST(UntangleAndSmooth, HighPowerRaisesTheMinimum)
+{
+  Grid g(6);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> shake(-0.3, 0.3);
+  for(std::size_t v = 0; v < g.points.size(); ++v)
+    if(!g.boundary[v])
+      for(double& x : g.points[v]) x += shake(random);
+  auto p1 = g.points, p6 = g.points;
+  M3::Untangling_options options;
+  const auto r1 = M3::untangle_and_smooth(p1, g.tetrahedra, g.freedom(), options);
+  options.power = 6;
+  options.full_sweeps = options.max_sweeps;
+  const auto r6 = M3::untangle_and_smooth(p6, g.tetrahedra, g.freedom(), options);
+  EXPECT_GT(r1.min_quality_after, r1.min_quality_before);
+  EXPECT_GE(r6.min_quality_after, r1.min_quality_after);
+}
+
+TEST(UntangleAndSmooth, DeterministicWhateverTheThreads)
+{
+  Grid g(16); // colour classes large enough to run in parallel
+  std::mt19937 random(23);
+  std::uniform_real_distribution<double> shake(-0.6, 0.6);
+  for(std::size_t v = 0; v < g.points.size(); ++v)
+    if(!g.boundary[v])
+      for(double& x : g.points[v]) x += shake(random);
+  auto a = g.points, b = g.points, c = g.points;
+  M3::Untangling_options options;
+  M3::untangle_and_smooth(a, g.tetrahedra, g.freedom(), options);
+  M3::untangle_and_smooth(b, g.tetrahedra, g.freedom(), options);
+  options.parallel = false;
+  M3::untangle_and_smooth(c, g.tetrahedra, g.freedom(), options);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, c);
+}
+
+// Vertices of the face z = 0 slide in that plane.
+struct Plane_sliding
+{
+  std::vector<Vec3>& points;
+  std::map<std::uint32_t, Vec3> pending;
+  void tangent(std::uint32_t, Vec3* J) const
+  {
+    J[0] = {1., 0., 0.};
+    J[1] = {0., 1., 0.};
+  }
+  bool move(std::uint32_t v, double du, double dv, Vec3& x)
+  {
+    x = {points[v][0] + du, points[v][1] + dv, 0.};
+    pending[v] = x;
+    return true;
+  }
+  void commit(std::uint32_t) {}
+};
+
+TEST(UntangleAndSmooth, SlidingVerticesStayOnTheirSurface)
+{
+  Grid g(5);
+  std::mt19937 random(29);
+  std::uniform_real_distribution<double> shake(-0.4, 0.4);
+  auto freedom = g.freedom();
+  for(std::size_t v = 0; v < g.points.size(); ++v) {
+    const auto& p = g.points[v];
+    const bool bottom = p[2] == 0 && p[0] > 0 && p[0] < 5 && p[1] > 0 && p[1] < 5;
+    if(bottom) {
+      freedom[v] = M3::Vertex_freedom::SLIDING;
+      g.points[v][0] += shake(random);
+      g.points[v][1] += shake(random);
+    }
+  }
+  Plane_sliding sliding{g.points, {}};
+  const auto r = M3::untangle_and_smooth(g.points, g.tetrahedra, freedom, M3::Untangling_options(), &sliding);
+  EXPECT_EQ(r.inverted_after, 0u);
+  EXPECT_GT(r.min_quality_after, r.min_quality_before);
+  bool moved = false;
+  for(std::size_t v = 0; v < g.points.size(); ++v)
+    if(freedom[v] == M3::Vertex_freedom::SLIDING) {
+      EXPECT_EQ(g.points[v][2], 0.);
+      moved = moved || sliding.pending.count(std::uint32_t(v));
+    }
+  EXPECT_TRUE(moved);
+}
+
+} // namespace
