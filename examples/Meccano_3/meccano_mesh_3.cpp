@@ -40,14 +40,16 @@ struct Options
 {
   std::string input, mesh_file, vtu_file, parametrization_file, stats_file, patches_file, flattened_file;
   std::optional<double> tolerance, relative_tolerance;
+  std::optional<int> max_level, max_sweeps, repair_rounds;
   int threads = 0;
-  bool quiet = false, check = false;
+  bool quiet = false, check = false, no_sliding = false;
 };
 
 const char* usage =
   "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]\n"
   "                      [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
-  "                      [--patches OUT.ply] [--flattened OUT.off] [--threads N] [--quiet] [--check]\n"
+  "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
+  "                      [--repair-rounds R] [--no-sliding] [--threads N] [--quiet] [--check]\n"
   "  INPUT                  closed genus-zero surface (OFF, OBJ, STL, PLY, ...)\n"
   "  -o OUT.mesh            the tetrahedral mesh (Medit), boundary triangles referenced by cube face id\n"
   "  --vtu OUT.vtu          the mesh for ParaView, with per-cell quality and per-vertex cube point\n"
@@ -57,6 +59,10 @@ const char* usage =
   "  --stats OUT.json       figures of every stage\n"
   "  --patches OUT.ply      the surface partitioned into six patches (face property patch = cube face id)\n"
   "  --flattened OUT.off    the partitioned surface with every vertex at its point on the unit cube\n"
+  "  --max-level L          deepest bisection level of the cube mesh (default 150)\n"
+  "  --max-sweeps S         sweeps of each untangling and smoothing run (default 100)\n"
+  "  --repair-rounds R      rounds of bisecting the tetrahedra left inverted (default 1)\n"
+  "  --no-sliding           keep the boundary vertices where the face maps put them\n"
   "  --threads N            number of threads (default: all cores)\n"
   "  --quiet                no progress lines\n"
   "  --check                only check the input and print the report\n";
@@ -89,6 +95,7 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
       return std::nullopt;
     } else if(a == "--check") o.check = true;
     else if(a == "--quiet") o.quiet = true;
+    else if(a == "--no-sliding") o.no_sliding = true;
     else if(a == "-o" || a == "--vtu" || a == "--parametrization" || a == "--stats" || a == "--patches" ||
             a == "--flattened") {
       if(!(v = value(i))) return std::nullopt;
@@ -103,14 +110,19 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
       auto x = positive(v, a.c_str());
       if(!x) return std::nullopt;
       (a == "--tolerance" ? o.tolerance : o.relative_tolerance) = *x;
-    } else if(a == "--threads") {
+    } else if(a == "--threads" || a == "--max-level" || a == "--max-sweeps" || a == "--repair-rounds") {
       if(!(v = value(i))) return std::nullopt;
-      auto x = positive(v, "--threads");
-      if(!x || *x != std::floor(*x)) {
-        error = "--threads must be a positive whole number";
+      char* end = nullptr;
+      const long x = std::strtol(v, &end, 10);
+      const bool zero_allowed = a == "--repair-rounds";
+      if(end == v || *end != '\0' || x < (zero_allowed ? 0 : 1) || x > 100000) {
+        error = a + " must be a " + (zero_allowed ? "non-negative" : "positive") + " whole number, not '" + v + "'";
         return std::nullopt;
       }
-      o.threads = static_cast<int>(*x);
+      (a == "--threads"      ? o.threads
+       : a == "--max-level"  ? o.max_level.emplace()
+       : a == "--max-sweeps" ? o.max_sweeps.emplace()
+                             : o.repair_rounds.emplace()) = static_cast<int>(x);
     } else if(!a.empty() && a[0] == '-') {
       error = "unknown option " + a;
       return std::nullopt;
@@ -187,8 +199,12 @@ int main(int argc, char** argv)
   auto np = M3::parameters::parametrization_map(boost::make_assoc_property_map(cube_of))
               .surface_map_output(&map)
               .visitor(progress)
-              .relative_tolerance(o.relative_tolerance ? *o.relative_tolerance : 0.001)
-              .tolerance(o.tolerance ? *o.tolerance : 0.);
+              .relative_tolerance(o.relative_tolerance.value_or(M3::defaults::relative_tolerance))
+              .tolerance(o.tolerance ? *o.tolerance : 0.)
+              .max_level(o.max_level.value_or(M3::defaults::max_level))
+              .max_sweeps(o.max_sweeps.value_or(M3::defaults::max_sweeps))
+              .repair_rounds(o.repair_rounds.value_or(M3::defaults::repair_rounds))
+              .boundary_sliding(!o.no_sliding);
   if(!o.quiet) std::fprintf(stderr, "meccano_mesh_3 %s\n", o.input.c_str());
   const M3::Meccano_result result = CGAL::meccano_mesh_3(surface, c3t3, np);
   if(!result.success()) {

@@ -118,9 +118,10 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamDefault{50,000,000}
   \cgalParamNEnd
   \cgalParamNBegin{max_sweeps}
-    \cgalParamDescription{the most sweeps of the untangling and smoothing, in each of its phases}
+    \cgalParamDescription{the most sweeps of the untangling and smoothing, in each of its runs (a run
+      stops earlier once its sweeps stop removing inverted tetrahedra and raising the quality)}
     \cgalParamType{`int`}
-    \cgalParamDefault{30}
+    \cgalParamDefault{100}
   \cgalParamNEnd
   \cgalParamNBegin{boundary_sliding}
     \cgalParamDescription{whether boundary vertices slide on the surface during the optimization}
@@ -128,9 +129,10 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamDefault{`true`}
   \cgalParamNEnd
   \cgalParamNBegin{repair_rounds}
-    \cgalParamDescription{how many times tetrahedra still inverted are bisected and optimized again}
+    \cgalParamDescription{how many times the tetrahedra still inverted, when the optimizer makes no more
+      progress on them, are bisected and optimized again}
     \cgalParamType{`int`}
-    \cgalParamDefault{3}
+    \cgalParamDefault{1}
   \cgalParamNEnd
   \cgalParamNBegin{parametrization_map}
     \cgalParamDescription{receives, for every vertex of `c3t3`, its point of the unit cube [0,1]^3}
@@ -166,7 +168,7 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
 
   M3::internal::Meccano_settings settings;
   settings.tolerance = choose_parameter(get_parameter(np, mnp::tolerance), 0.);
-  settings.relative_tolerance = choose_parameter(get_parameter(np, mnp::relative_tolerance), 0.001);
+  settings.relative_tolerance = choose_parameter(get_parameter(np, mnp::relative_tolerance), M3::defaults::relative_tolerance);
   settings.surface_error = choose_parameter(get_parameter(np, mnp::surface_error), M3::Surface_error::PARAMETRIC);
   if(!is_default_parameter<NamedParameters, mnp::meccano_center_t>::value)
     settings.center = std::array<double, 3>(choose_parameter(get_parameter(np, mnp::meccano_center), std::array<double, 3>{}));
@@ -176,11 +178,11 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
     settings.axes = std::array<std::array<double, 3>, 3>(
       choose_parameter(get_parameter(np, mnp::meccano_axes), std::array<std::array<double, 3>, 3>{}));
   settings.principal_axes = choose_parameter(get_parameter(np, mnp::principal_axes), true);
-  settings.max_level = choose_parameter(get_parameter(np, mnp::max_level), 150);
-  settings.max_tetrahedra = choose_parameter(get_parameter(np, mnp::max_tetrahedra), std::size_t(50000000));
-  settings.max_sweeps = choose_parameter(get_parameter(np, mnp::max_sweeps), 30);
+  settings.max_level = choose_parameter(get_parameter(np, mnp::max_level), M3::defaults::max_level);
+  settings.max_tetrahedra = choose_parameter(get_parameter(np, mnp::max_tetrahedra), M3::defaults::max_tetrahedra);
+  settings.max_sweeps = choose_parameter(get_parameter(np, mnp::max_sweeps), M3::defaults::max_sweeps);
   settings.boundary_sliding = choose_parameter(get_parameter(np, mnp::boundary_sliding), true);
-  settings.repair_rounds = choose_parameter(get_parameter(np, mnp::repair_rounds), 3);
+  settings.repair_rounds = choose_parameter(get_parameter(np, mnp::repair_rounds), M3::defaults::repair_rounds);
   auto visitor = choose_parameter(get_parameter(np, mnp::visitor), M3::Default_meccano_visitor());
   M3::Cube_surface_map<K>* map_output =
     choose_parameter(get_parameter(np, mnp::surface_map_output), static_cast<M3::Cube_surface_map<K>*>(nullptr));

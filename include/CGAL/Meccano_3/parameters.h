@@ -13,6 +13,8 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <cstddef>
+
 namespace CGAL {
 namespace Meccano_3 {
 namespace internal_np {
@@ -65,6 +67,15 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
     return Named_parameters<V, CGAL::internal_np::vertex_point_t, CGAL_base>(v, *this);
   }
 };
+
+/// The values the options take when they are not given.
+namespace defaults {
+constexpr double relative_tolerance = 0.001; ///< of the input's bounding-box diagonal
+constexpr int max_level = 150;
+constexpr std::size_t max_tetrahedra = 50000000;
+constexpr int max_sweeps = 100;
+constexpr int repair_rounds = 1;
+} // namespace defaults
 
 namespace parameters {
 

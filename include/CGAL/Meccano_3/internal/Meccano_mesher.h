@@ -14,6 +14,7 @@
 #include <CGAL/Meccano_3/Surface_partition.h>
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/mesh_quality.h>
+#include <CGAL/Meccano_3/parameters.h>
 #include <CGAL/Meccano_3/refine_to_surface.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
 #include <CGAL/Meccano_3/volume_map.h>
@@ -35,17 +36,17 @@ namespace internal {
 struct Meccano_settings
 {
   double tolerance = 0;              // absolute; 0: relative_tolerance times the bounding-box diagonal
-  double relative_tolerance = 0.001;
+  double relative_tolerance = defaults::relative_tolerance;
   Surface_error surface_error = Surface_error::PARAMETRIC;
   boost::optional<std::array<double, 3>> center;
   boost::optional<double> size;
   boost::optional<std::array<std::array<double, 3>, 3>> axes;
   bool principal_axes = true;
-  int max_level = 150;
-  std::size_t max_tetrahedra = 50000000;
-  int max_sweeps = 30;
+  int max_level = defaults::max_level;
+  std::size_t max_tetrahedra = defaults::max_tetrahedra;
+  int max_sweeps = defaults::max_sweeps;
   bool boundary_sliding = true;
-  int repair_rounds = 3;
+  int repair_rounds = defaults::repair_rounds;
   double quality_power = 6.;  // p of the last sweeps, which raise the minimum quality
   // With the GEOMETRIC measure, which only bounds heights, the refinement and the sliding aim at this
   // fraction of the tolerance (the PARAMETRIC one bounds the Hausdorff distance itself).
@@ -236,12 +237,17 @@ private:
       options.full_sweeps = 1; // one sweep over every vertex with the boundary free, then the worst only
       if(settings_.boundary_sliding) r.sliding = run(options);
       options.full_sweeps = 0;
-      while(r.sliding.inverted_after > 0 && r.repair_rounds < settings_.repair_rounds) {
+      options.power = settings_.quality_power;
+      // Runs with the high power untangle what is left as long as they make progress; a bisection of
+      // the inverted tetrahedra only when they make none, since it also moves the boundary.
+      for(int stalled_runs = 0; r.sliding.inverted_after > 0 && stalled_runs <= settings_.repair_rounds;) {
+        const std::size_t before = r.sliding.inverted_after;
+        accumulate(r.sliding, run(options));
+        if(r.sliding.inverted_after < before) continue;
+        if(++stalled_runs > settings_.repair_rounds) break;
         ++r.repair_rounds;
         bisect_inverted(map, volume);
-        accumulate(r.sliding, run(options));
       }
-      options.power = settings_.quality_power;
       accumulate(r.sliding, run(options));
     });
     r.inverted_after_optimization = inverted(volume);
