@@ -15,6 +15,7 @@
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polyhedral_mesh_domain_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/meccano_mesh_3.h>
@@ -59,6 +60,7 @@ void measure(const Soup& soup, const Surface& surface, double diagonal, Run& run
 {
   const M3::Mesh_quality q = M3::measure_mesh_quality(soup.points, soup.tetrahedra);
   run.ok = q.valid();
+  if(!run.ok) std::fprintf(stderr, "invalid mesh: %zu tetrahedra, %zu inverted, %zu flat\n", q.tetrahedra, q.inverted, q.degenerate);
   run.tetrahedra = q.tetrahedra;
   run.vertices = soup.points.size();
   run.boundary_triangles = soup.boundary_triangles.size();
@@ -166,8 +168,7 @@ bool tetgen(const Surface& surface, const std::string& switches, Soup& soup)
     soup.points.emplace_back(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
   for(int t = 0; t < out.numberoftetrahedra; ++t) {
     const int* c = out.tetrahedronlist + t * out.numberofcorners;
-    // TetGen orients its tetrahedra the other way round.
-    soup.tetrahedra.push_back({std::uint32_t(c[0]), std::uint32_t(c[1]), std::uint32_t(c[3]), std::uint32_t(c[2])});
+    soup.tetrahedra.push_back({std::uint32_t(c[0]), std::uint32_t(c[1]), std::uint32_t(c[2]), std::uint32_t(c[3])});
   }
   soup.boundary_triangles = M3::boundary_faces(soup.tetrahedra);
   return !soup.tetrahedra.empty();
@@ -175,7 +176,13 @@ bool tetgen(const Surface& surface, const std::string& switches, Soup& soup)
 
 bool mesh_3(const Surface& surface, double edge, double distance, bool optimize, Soup& soup)
 {
-  using Types = M3::Default_mesh_complex_3<K>;
+  // Mesh_3's own domain of a polyhedral surface, with its default patch ids.
+  struct Types
+  {
+    using Mesh_domain = CGAL::Polyhedral_mesh_domain_3<Surface, K>;
+    using Triangulation = CGAL::Mesh_triangulation_3<Mesh_domain>::type;
+    using type = CGAL::Mesh_complex_3_in_triangulation_3<Triangulation>;
+  };
   using Criteria = CGAL::Mesh_criteria_3<Types::Triangulation>;
   Types::Mesh_domain domain(surface);
   namespace P = CGAL::parameters;

@@ -96,6 +96,30 @@ add_test(NAME cli_usage_error
                  -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=usage|tolerance" -P ${MECCANO_EXPECT_RUN})
 set_tests_properties(cli_refused_input_writes_nothing cli_unreadable_input cli_usage_error PROPERTIES LABELS cli)
 
+# Meshing writes every output asked for; the mesh and its parametrization are valid meshes.
+set(MECCANO_CLI_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh)
+add_test(NAME cli_meshes_and_writes_every_output
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
+                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.003;-o;bear.mesh;--vtu;bear.vtu;--stats;bear.json;--parametrization;bear_cube.mesh;--patches;bear_patches.ply;--flattened;bear_flat.off"
+                 -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=0 after optimization.*Hausdorff distance"
+                 "-DPRESENT_FILES=bear.mesh;bear.vtu;bear.json;bear_cube.mesh;bear_patches.ply;bear_flat.off"
+                 -DWORKING_DIRECTORY=${MECCANO_CLI_MESH_DIR}
+                 -P ${MECCANO_EXPECT_RUN})
+set_tests_properties(cli_meshes_and_writes_every_output PROPERTIES LABELS cli FIXTURES_SETUP cli_mesh)
+foreach(file bear.mesh bear_cube.mesh)
+  add_test(NAME cli_output_${file}_is_valid
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:measure_mesh> "-DARGS=${MECCANO_CLI_MESH_DIR}/${file}"
+                   -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=\"inverted\": 0,[^}]*\"degenerate\": 0,"
+                   -P ${MECCANO_EXPECT_RUN})
+  set_tests_properties(cli_output_${file}_is_valid PROPERTIES LABELS cli FIXTURES_REQUIRED cli_mesh)
+endforeach()
+
+# The examples run (on CGAL's data set, extracted into the build tree).
+foreach(example mesh_a_file named_parameters volume_parametrization untangle_a_mesh)
+  add_test(NAME example_${example} COMMAND ${example} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example_${example} PROPERTIES LABELS example)
+endforeach()
+
 # The quality toolkit against an independent numpy computation, on TetGen's mesh of the armadillo.
 find_program(MECCANO_TETGEN tetgen)
 find_program(MECCANO_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

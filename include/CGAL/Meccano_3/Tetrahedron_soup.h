@@ -19,6 +19,7 @@
 #include <array>
 #include <climits>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -251,7 +252,10 @@ void c3t3_to_tetrahedron_soup(const C3T3& c3t3, Tetrahedron_soup<Point_3>& soup,
     soup.boundary_triangles.push_back({id(f.first->vertex(tr.vertex_triple_index(i, 0))),
                                        id(f.first->vertex(tr.vertex_triple_index(i, 2))),
                                        id(f.first->vertex(tr.vertex_triple_index(i, 1)))});
-    soup.boundary_patches.push_back(int(c3t3.surface_patch_index(f)));
+    // Patch ids that are not integers (Mesh_3's pairs of subdomains) are not kept.
+    const auto patch = c3t3.surface_patch_index(f);
+    if constexpr(std::is_convertible<decltype(patch), int>::value) soup.boundary_patches.push_back(int(patch));
+    else soup.boundary_patches.push_back(0);
   }
 }
 
