@@ -47,6 +47,18 @@ if(NOT EXISTS "${MECCANO_DATA_DIR}/armadillo.off")
   message(FATAL_ERROR "CGAL's data set is missing: install the Debian package libcgal-demo")
 endif()
 
+# TetGen's library (Debian's libtet1.5-dev), for the comparison benchmark and its tests.
+find_library(TETGEN_LIBRARY NAMES tet)
+find_path(TETGEN_INCLUDE_DIR tetgen.h)
+if(TETGEN_LIBRARY AND TETGEN_INCLUDE_DIR)
+  add_library(Meccano_3_tetgen INTERFACE)
+  target_include_directories(Meccano_3_tetgen INTERFACE ${TETGEN_INCLUDE_DIR})
+  target_compile_definitions(Meccano_3_tetgen INTERFACE TETLIBRARY)
+  target_link_libraries(Meccano_3_tetgen INTERFACE ${TETGEN_LIBRARY})
+else()
+  message(WARNING "TetGen's library (libtet1.5-dev) not found: no comparison with TetGen")
+endif()
+
 enable_testing()
 add_subdirectory(examples/Meccano_3)
 add_subdirectory(test/Meccano_3)

@@ -9,18 +9,16 @@
 // bound is its mean tetrahedron volume, Mesh_3's facet and cell sizes its mean edge length and
 // Mesh_3's facet distance the tolerance. Each run is a child process, so that its peak memory is its own.
 
+#include "other_meshers.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/mesh_quality.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
-#include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
-#include <CGAL/Polyhedral_mesh_domain_3.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/make_mesh_3.h>
 #include <CGAL/meccano_mesh_3.h>
 
-#include <tetgen.h>
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -34,6 +32,7 @@
 #include <functional>
 #include <iostream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -72,15 +71,7 @@ void measure(const Soup& soup, const Surface& surface, double diagonal, Run& run
   run.min_dihedral = q.min_dihedral_angle;
   run.max_dihedral = q.max_dihedral_angle;
   run.hausdorff = M3::two_sided_Hausdorff_distance(soup.points, soup.boundary_triangles, surface, 100000) / diagonal;
-  double volume = 0, edges = 0;
-  for(const auto& t : soup.tetrahedra) {
-    const Point &a = soup.points[t[0]], &b = soup.points[t[1]], &c = soup.points[t[2]], &d = soup.points[t[3]];
-    volume += CGAL::to_double(CGAL::volume(a, b, c, d));
-    for(int i = 0; i < 4; ++i)
-      for(int j = i + 1; j < 4; ++j) edges += std::sqrt(CGAL::to_double(CGAL::squared_distance(soup.points[t[i]], soup.points[t[j]])));
-  }
-  run.mean_volume = volume / std::max<std::size_t>(1, soup.tetrahedra.size());
-  run.mean_edge = edges / std::max<std::size_t>(1, 6 * soup.tetrahedra.size());
+  std::tie(run.mean_volume, run.mean_edge) = meccano_benchmark::mean_volume_and_edge(soup);
 }
 
 // Runs `mesher` (which fills a soup) in a child process; returns its figures and peak memory.
@@ -132,66 +123,6 @@ bool meccano(const Surface& surface, double relative_tolerance, Soup& soup)
   if(!CGAL::meccano_mesh_3(surface, c3t3, M3::parameters::relative_tolerance(relative_tolerance)).success()) return false;
   M3::c3t3_to_tetrahedron_soup(c3t3, soup);
   return true;
-}
-
-bool tetgen(const Surface& surface, const std::string& switches, Soup& soup)
-{
-  tetgenio in, out;
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(surface.number_of_vertices());
-  in.pointlist = new REAL[3 * in.numberofpoints];
-  for(auto v : vertices(surface))
-    for(int k = 0; k < 3; ++k) in.pointlist[3 * std::size_t(v) + k] = surface.point(v)[k];
-  in.numberoffacets = static_cast<int>(surface.number_of_faces());
-  in.facetlist = new tetgenio::facet[in.numberoffacets];
-  in.facetmarkerlist = nullptr;
-  for(auto f : faces(surface)) {
-    tetgenio::facet& facet = in.facetlist[std::size_t(f)];
-    tetgenio::init(&facet);
-    facet.numberofpolygons = 1;
-    facet.polygonlist = new tetgenio::polygon[1];
-    tetgenio::polygon& polygon = facet.polygonlist[0];
-    tetgenio::init(&polygon);
-    polygon.numberofvertices = 3;
-    polygon.vertexlist = new int[3];
-    int i = 0;
-    for(auto v : vertices_around_face(halfedge(f, surface), surface)) polygon.vertexlist[i++] = int(v);
-  }
-  std::vector<char> s(switches.begin(), switches.end());
-  s.push_back('\0');
-  try {
-    tetrahedralize(s.data(), &in, &out);
-  } catch(...) {
-    return false;
-  }
-  for(int i = 0; i < out.numberofpoints; ++i)
-    soup.points.emplace_back(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
-  for(int t = 0; t < out.numberoftetrahedra; ++t) {
-    const int* c = out.tetrahedronlist + t * out.numberofcorners;
-    soup.tetrahedra.push_back({std::uint32_t(c[0]), std::uint32_t(c[1]), std::uint32_t(c[2]), std::uint32_t(c[3])});
-  }
-  soup.boundary_triangles = M3::boundary_faces(soup.tetrahedra);
-  return !soup.tetrahedra.empty();
-}
-
-bool mesh_3(const Surface& surface, double edge, double distance, bool optimize, Soup& soup)
-{
-  // Mesh_3's own domain of a polyhedral surface, with its default patch ids.
-  struct Types
-  {
-    using Mesh_domain = CGAL::Polyhedral_mesh_domain_3<Surface, K>;
-    using Triangulation = CGAL::Mesh_triangulation_3<Mesh_domain>::type;
-    using type = CGAL::Mesh_complex_3_in_triangulation_3<Triangulation>;
-  };
-  using Criteria = CGAL::Mesh_criteria_3<Types::Triangulation>;
-  Types::Mesh_domain domain(surface);
-  namespace P = CGAL::parameters;
-  const Criteria criteria(P::facet_angle = 25, P::facet_size = edge, P::facet_distance = distance,
-                          P::cell_radius_edge_ratio = 3, P::cell_size = edge);
-  const Types::type c3t3 = optimize ? CGAL::make_mesh_3<Types::type>(domain, criteria, P::odt(), P::perturb(), P::exude())
-                                    : CGAL::make_mesh_3<Types::type>(domain, criteria, P::no_perturb(), P::no_exude());
-  M3::c3t3_to_tetrahedron_soup(c3t3, soup);
-  return !soup.tetrahedra.empty();
 }
 
 std::string base_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
@@ -262,16 +193,16 @@ int main(int argc, char** argv)
     if(!m.ok) continue; // nothing to match the others to
     std::snprintf(options, sizeof options, "pq1.414a%.3gQ", m.mean_volume);
     const std::string quality_switches = options;
-    row("TetGen", quality_switches, median_of(runs, [&](Soup& s) { return tetgen(surface, quality_switches, s); }, surface, diagonal));
+    row("TetGen", quality_switches, median_of(runs, [&](Soup& s) { return meccano_benchmark::tetgen_mesh(surface, quality_switches, s); }, surface, diagonal));
     std::snprintf(options, sizeof options, "pYq1.414a%.3gQ", m.mean_volume);
     const std::string surface_switches = options;
-    row("TetGen", surface_switches, median_of(runs, [&](Soup& s) { return tetgen(surface, surface_switches, s); }, surface, diagonal));
+    row("TetGen", surface_switches, median_of(runs, [&](Soup& s) { return meccano_benchmark::tetgen_mesh(surface, surface_switches, s); }, surface, diagonal));
     const double distance = relative_tolerance * diagonal;
     for(bool optimize : {false, true}) {
       std::snprintf(options, sizeof options, "size %.3g, distance %.3g%s", m.mean_edge, distance,
                     optimize ? ", odt+perturb+exude" : "");
       row("Mesh_3", options,
-          median_of(runs, [&](Soup& s) { return mesh_3(surface, m.mean_edge, distance, optimize, s); }, surface, diagonal));
+          median_of(runs, [&](Soup& s) { return meccano_benchmark::mesh_3_mesh<K>(surface, m.mean_edge, distance, optimize, s); }, surface, diagonal));
     }
   }
   return 0;

@@ -134,3 +134,12 @@ if(MECCANO_TETGEN AND MECCANO_PYTHON3)
 else()
   message(FATAL_ERROR "tetgen and python3 (with numpy) are needed by the tests")
 endif()
+
+# The comparison's claims (TetGen through libtet, Mesh_3).
+if(TARGET Meccano_3_tetgen)
+  meccano_add_test(test_comparison)
+  target_include_directories(test_comparison PRIVATE ${PROJECT_SOURCE_DIR}/benchmark/Meccano_3)
+  target_link_libraries(test_comparison PRIVATE Meccano_3_tetgen)
+else()
+  message(FATAL_ERROR "TetGen's library (libtet1.5-dev) is needed by the tests")
+endif()
