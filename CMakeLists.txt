@@ -59,6 +59,16 @@ else()
   message(WARNING "TetGen's library (libtet1.5-dev) not found: no comparison with TetGen")
 endif()
 
+# The manual (Debian's doxygen): `cmake --build build --target meccano_doc`, into build/doc/html.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(MECCANO_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+  set(MECCANO_DOC_OUTPUT "${CMAKE_BINARY_DIR}/doc")
+  configure_file(doc/Meccano_3/Doxyfile.in "${CMAKE_BINARY_DIR}/doc/Doxyfile" @ONLY)
+  add_custom_target(meccano_doc COMMAND ${DOXYGEN_EXECUTABLE} "${CMAKE_BINARY_DIR}/doc/Doxyfile"
+                    WORKING_DIRECTORY "${CMAKE_BINARY_DIR}/doc" COMMENT "Building the Meccano_3 manual")
+endif()
+
 enable_testing()
 add_subdirectory(examples/Meccano_3)
 add_subdirectory(test/Meccano_3)
