@@ -4,7 +4,7 @@
 // benchmark_stages [--runs N] [--relative-tolerance R] [--threads T] INPUT...
 // Meshes every input N times with meccano_mesh_3() and prints, as a Markdown table, the figures of the
 // mesh and the median time of every stage (placement + partition + face maps is the surface half of
-// the method; refinement is the surface-driven Kossaczky bisection).
+// the method; refinement is refine_to_surface() alone, the surface-driven Kossaczky bisection).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
@@ -79,13 +79,14 @@ int main(int argc, char** argv)
       continue;
     }
     std::vector<std::vector<double>> seconds(stages);
-    std::vector<double> total;
+    std::vector<double> total, bisection;
     M3::Meccano_result r;
     for(int run = 0; run < runs; ++run) {
       C3T3 c3t3;
       r = CGAL::meccano_mesh_3(surface, c3t3, M3::parameters::relative_tolerance(relative_tolerance));
       for(std::size_t s = 0; s < stages; ++s) seconds[s].push_back(r.seconds[s]);
       total.push_back(r.total_seconds);
+      bisection.push_back(r.refinement.seconds);
     }
     auto t = [&](M3::Meccano_stage s) { return median(seconds[static_cast<std::size_t>(s)]); };
     std::printf("| %s | %s | %zu | %zu | %d | %zu/%zu/%zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n",
@@ -93,7 +94,7 @@ int main(int argc, char** argv)
                 r.refinement.boundary_faces, r.levels, r.inverted_after_mapping, r.inverted_after_relocation,
                 r.inverted_after_optimization, r.quality.min_mean_ratio, r.quality.mean_mean_ratio,
                 t(M3::Meccano_stage::PLACEMENT) + t(M3::Meccano_stage::PARTITION) + t(M3::Meccano_stage::FACE_MAPS),
-                t(M3::Meccano_stage::REFINEMENT), t(M3::Meccano_stage::BOUNDARY_MAPPING) + t(M3::Meccano_stage::RELOCATION),
+                median(bisection), t(M3::Meccano_stage::BOUNDARY_MAPPING) + t(M3::Meccano_stage::RELOCATION),
                 t(M3::Meccano_stage::OPTIMIZATION), median(total));
     std::fflush(stdout);
   }

@@ -13,6 +13,7 @@
 #include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Random.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -226,9 +227,13 @@ double two_sided_Hausdorff_distance(const PointRange& points, const TriangleRang
     return CGAL::parameters::number_of_points_per_area_unit(double(samples) / PMP::area(tm))
       .random_seed(1);
   };
-  return (std::max)(
-    PMP::approximate_Hausdorff_distance<CGAL::Parallel_if_available_tag>(boundary, surface, sampling(boundary)),
-    PMP::approximate_Hausdorff_distance<CGAL::Parallel_if_available_tag>(surface, boundary, sampling(surface)));
+  // CGAL 5.5's sampling draws from the default generator too, whatever the seed given: it is reset
+  // before each side, so that the same meshes always give the same figure.
+  CGAL::get_default_random() = CGAL::Random(1);
+  const double from_boundary = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(boundary, surface, sampling(boundary));
+  CGAL::get_default_random() = CGAL::Random(1);
+  return (std::max)(from_boundary,
+                    PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(surface, boundary, sampling(surface)));
 }
 
 } // namespace Meccano_3

@@ -266,7 +266,9 @@ private:
 
   // The approximation error of boundary face j of leaf e (on cube face f) at the surface points
   // [first, last) whose cube points lie in it, and at its edge midpoints.
-  double face_error(Index e, int j, int f, const std::size_t* first, const std::size_t* last)
+  // The error of face j of e, or as soon as it exceeds `stop_above` a lower bound above it (the face
+  // is bisected anyway): the cheap measures first, the crossings last.
+  double face_error(Index e, int j, int f, const std::size_t* first, const std::size_t* last, double stop_above)
   {
     using namespace internal;
     const auto v = face_vertices(e, j);
@@ -278,14 +280,10 @@ private:
     const double length = norm(normal);
     if(length > 0) normal = (1. / length) * normal;
     double error = 0;
+    // The surface's vertices inside F.
     if(geometric) {
       for(const std::size_t* it = first; it != last; ++it)
         error = std::max(error, distance_to_triangle(map_.surface_points()[*it], q[0], q[1], q[2]));
-      // Where phi bends along F's edges (crossings with the surface's edges): with the vertices inside,
-      // the points where the surface is farthest from the plane of phi(F).
-      for(int k = 0; k < 3 && length > 0; ++k)
-        map_.for_each_crossing(f, mesh_.point(v[k]), mesh_.point(v[(k + 1) % 3]), image_of[k]->triangle,
-                               [&](const Vec3& p, double) { error = std::max(error, std::abs(dot(p - q[k], normal))); });
     } else {
       const std::array<double, 2> a = on_face(f, mesh_.point(v[0])), b = on_face(f, mesh_.point(v[1])),
                                   c = on_face(f, mesh_.point(v[2]));
@@ -295,20 +293,26 @@ private:
         const double l0 = orient2(p, b, c) / area, l1 = orient2(a, p, c) / area, l2 = 1. - l0 - l1;
         error = std::max(error, norm(map_.surface_points()[*it] - (l0 * q[0] + l1 * q[1] + l2 * q[2])));
       }
-      // And at the crossings of F's edges with the surface's edges, where phi - L_F is largest along
-      // the edges: with the vertices inside, the maximum over F of the piecewise linear |phi - L_F|.
-      for(int k = 0; k < 3; ++k)
-        map_.for_each_crossing(f, mesh_.point(v[k]), mesh_.point(v[(k + 1) % 3]), image_of[k]->triangle,
-                               [&](const Vec3& p, double s) {
-                                 error = std::max(error, norm(p - ((1. - s) * q[k] + s * q[(k + 1) % 3])));
-                               });
     }
-    for(int k = 0; k < 3; ++k) {
+    // F's edge midpoints.
+    for(int k = 0; k < 3 && error <= stop_above; ++k) {
       const auto& x = mesh_.point(v[k]);
       const auto& y = mesh_.point(v[(k + 1) % 3]);
       const std::array<double, 3> mid{(x[0] + y[0]) / 2, (x[1] + y[1]) / 2, (x[2] + y[2]) / 2};
       const Vec3 gap = image(f, mid, image_of[k]->triangle).point - 0.5 * (q[k] + q[(k + 1) % 3]);
       error = std::max(error, geometric && length > 0 ? std::abs(dot(gap, normal)) : norm(gap));
+    }
+    // The crossings of F's edges with the surface's edges. PARAMETRIC: phi - L_F is largest along the
+    // edges there, so that with the vertices inside this is the maximum over F of the piecewise
+    // linear |phi - L_F|. GEOMETRIC: where phi bends along F's edges, the points where the surface is
+    // farthest from the plane of phi(F).
+    for(int k = 0; k < 3 && error <= stop_above; ++k) {
+      if(geometric && !(length > 0)) break;
+      map_.for_each_crossing(f, mesh_.point(v[k]), mesh_.point(v[(k + 1) % 3]), image_of[k]->triangle,
+                             [&](const Vec3& p, double s) {
+                               error = std::max(error, geometric ? std::abs(dot(p - q[k], normal))
+                                                                 : norm(p - ((1. - s) * q[k] + s * q[(k + 1) % 3])));
+                             });
     }
     return error;
   }
@@ -332,10 +336,13 @@ private:
     for(Index e = static_cast<Index>(new_from); e < mesh_.element_index_end(); ++e) {
       if(!mesh_.is_leaf(e)) continue;
       double error = 0;
-      for(int j = 0; j < 4; ++j) {
+      // A tetrahedron at the deepest level is not bisected: its error is measured in full, for the report.
+      const double stop_above = mesh_.element(e).level < options_.max_level ? options_.tolerance : INFINITY;
+      for(int j = 0; j < 4 && error <= stop_above; ++j) {
         const int f = mesh_.boundary_face_id(e, j);
         const std::size_t key = 4 * (e - new_from) + j;
-        if(f != 0) error = std::max(error, face_error(e, j, f, order_.data() + bucket_[key], order_.data() + bucket_[key + 1]));
+        if(f != 0)
+          error = std::max(error, face_error(e, j, f, order_.data() + bucket_[key], order_.data() + bucket_[key + 1], stop_above));
       }
       error_[e] = static_cast<float>(error);
       if(error > options_.tolerance && mesh_.element(e).level < options_.max_level) marked_.push_back(e);
