@@ -53,8 +53,6 @@ TEST_P(Comparison, MeccanoMinimumQualityIsAtLeastTetGensAndMesh3s)
 }
 
 INSTANTIATE_TEST_SUITE_P(CGALData, Comparison, testing::Values("bear_bis.off", "blobby.off", "dino.off"),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                           return info.param.substr(0, info.param.find('.'));
-                         });
+                         [](const testing::TestParamInfo<std::string>& info) { return model_test_name(info.param); });
 
 } // namespace

@@ -234,11 +234,6 @@ TEST_P(GenusZeroModelMesh, MeshedWithinToleranceAndValid)
 }
 
 INSTANTIATE_TEST_SUITE_P(CGALData, GenusZeroModelMesh, testing::ValuesIn(genus_zero_models()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                           std::string n = info.param;
-                           for(char& c : n)
-                             if(!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+                         [](const testing::TestParamInfo<std::string>& info) { return model_test_name(info.param); });
 
 } // namespace

@@ -116,12 +116,7 @@ class GenusZeroModel : public testing::TestWithParam<std::string>
 TEST_P(GenusZeroModel, PartitionedAndMapped) { expect_partition_and_maps(accepted_file(GetParam()), GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(CGALData, GenusZeroModel, testing::ValuesIn(genus_zero_models()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                           std::string n = info.param;
-                           for(char& c : n)
-                             if(!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+                         [](const testing::TestParamInfo<std::string>& info) { return model_test_name(info.param); });
 
 TEST(SurfacePartition, GeneratedShapes)
 {

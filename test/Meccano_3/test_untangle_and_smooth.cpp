@@ -49,6 +49,16 @@ struct Grid
           }
   }
 
+  // Moves every inner vertex by up to `amplitude` along each axis (seeded: the same every run).
+  void shake_inner_vertices(unsigned seed, double amplitude)
+  {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> shake(-amplitude, amplitude);
+    for(std::size_t v = 0; v < points.size(); ++v)
+      if(!boundary[v])
+        for(double& x : points[v]) x += shake(random);
+  }
+
   std::vector<M3::Vertex_freedom> freedom() const
   {
     std::vector<M3::Vertex_freedom> f(points.size(), M3::Vertex_freedom::FREE);
@@ -86,11 +96,7 @@ TEST(UntangleAndSmooth, OneVertexPushedThroughItsStar)
 TEST(UntangleAndSmooth, RandomlyTangledGrid)
 {
   Grid g(6);
-  std::mt19937 random(17);
-  std::uniform_real_distribution<double> shake(-0.75, 0.75);
-  for(std::size_t v = 0; v < g.points.size(); ++v)
-    if(!g.boundary[v])
-      for(double& x : g.points[v]) x += shake(random);
+  g.shake_inner_vertices(17, 0.75);
   const auto before = quality(g.points, g.tetrahedra);
   ASSERT_GT(before.inverted, 50u);
   M3::Untangling_options options;
@@ -108,11 +114,7 @@ TEST(UntangleAndSmooth, RandomlyTangledGrid)
 TEST(UntangleAndSmooth, HighPowerRaisesTheMinimum)
 {
   Grid g(6);
-  std::mt19937 random(5);
-  std::uniform_real_distribution<double> shake(-0.3, 0.3);
-  for(std::size_t v = 0; v < g.points.size(); ++v)
-    if(!g.boundary[v])
-      for(double& x : g.points[v]) x += shake(random);
+  g.shake_inner_vertices(5, 0.3);
   auto p1 = g.points, p6 = g.points;
   M3::Untangling_options options;
   const auto r1 = M3::untangle_and_smooth(p1, g.tetrahedra, g.freedom(), options);
@@ -126,11 +128,7 @@ TEST(UntangleAndSmooth, HighPowerRaisesTheMinimum)
 TEST(UntangleAndSmooth, DeterministicWhateverTheThreads)
 {
   Grid g(16); // colour classes large enough to run in parallel
-  std::mt19937 random(23);
-  std::uniform_real_distribution<double> shake(-0.6, 0.6);
-  for(std::size_t v = 0; v < g.points.size(); ++v)
-    if(!g.boundary[v])
-      for(double& x : g.points[v]) x += shake(random);
+  g.shake_inner_vertices(23, 0.6);
   auto a = g.points, b = g.points, c = g.points;
   M3::Untangling_options options;
   M3::untangle_and_smooth(a, g.tetrahedra, g.freedom(), options);

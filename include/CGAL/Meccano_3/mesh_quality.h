@@ -227,13 +227,16 @@ double two_sided_Hausdorff_distance(const PointRange& points, const TriangleRang
     return CGAL::parameters::number_of_points_per_area_unit(double(samples) / PMP::area(tm))
       .random_seed(1);
   };
-  // CGAL 5.5's sampling draws from the default generator too, whatever the seed given: it is reset
-  // before each side, so that the same meshes always give the same figure.
+  // CGAL 5.5 samples inside each face with the default generator, whatever the seed given: it is
+  // seeded before each side, so that the same meshes always give the same figure, and given back
+  // to the caller as it was.
+  const CGAL::Random callers = CGAL::get_default_random();
   CGAL::get_default_random() = CGAL::Random(1);
   const double from_boundary = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(boundary, surface, sampling(boundary));
   CGAL::get_default_random() = CGAL::Random(1);
-  return (std::max)(from_boundary,
-                    PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(surface, boundary, sampling(surface)));
+  const double from_surface = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(surface, boundary, sampling(surface));
+  CGAL::get_default_random() = callers;
+  return (std::max)(from_boundary, from_surface);
 }
 
 } // namespace Meccano_3

@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cctype>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +32,15 @@ inline std::vector<std::string> genus_zero_models()
   for(std::string name; std::getline(list, name, ';');)
     if(!name.empty()) names.push_back(name);
   return names;
+}
+
+// A GoogleTest name for a parametrized test on a data file: its name with '_' for other characters.
+inline std::string model_test_name(const std::string& file)
+{
+  std::string n = file;
+  for(char& c : n)
+    if(!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
 }
 
 // A surface as flat arrays, the form the partition takes.

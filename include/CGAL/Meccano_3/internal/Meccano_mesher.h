@@ -240,11 +240,11 @@ private:
       options.power = settings_.quality_power;
       // Runs with the high power untangle what is left as long as they make progress; a bisection of
       // the inverted tetrahedra only when they make none, since it also moves the boundary.
-      for(int stalled_runs = 0; r.sliding.inverted_after > 0 && stalled_runs <= settings_.repair_rounds;) {
+      while(r.sliding.inverted_after > 0) {
         const std::size_t before = r.sliding.inverted_after;
         accumulate(r.sliding, run(options));
         if(r.sliding.inverted_after < before) continue;
-        if(++stalled_runs > settings_.repair_rounds) break;
+        if(r.repair_rounds == settings_.repair_rounds) break;
         ++r.repair_rounds;
         bisect_inverted(map, volume);
       }
