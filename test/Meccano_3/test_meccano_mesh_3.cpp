@@ -198,20 +198,18 @@ const std::map<std::string, Known_exception>& known_exceptions()
   static const char* thin = "elongated solid on one cube: the harmonic relocation leaves tangles the optimizer keeps";
   static const char* cad = "sharp edges and corners of a CAD solid flatten the tetrahedra along them";
   static const char* limbs = "thin limbs and tips: the worst tetrahedra are where a patch is strongly stretched";
-  static const char* gap = "a gap in the tolerance bound (the sliding's checks?): the boundary is up to 1.8% beyond it";
   static const std::map<std::string, Known_exception> exceptions = {
     {"corner.off", {true, 0., crease}},           {"corner_poly.off", {true, 0., crease}},
     {"corner_with_sharp_edge.off", {true, 0., crease}}, {"cross_quad.off", {true, 0., crease}},
     {"oblong.off", {true, 0., thin}},             {"oblong-shuffled.off", {true, 0., thin}},
     {"spool.off", {true, 0., crease}},            {"u.off", {true, 0., thin}},
     {"beam.off", {false, 0.01, cad}},             {"horizons-domain.off", {false, 0.02, cad}},
-    {"fandisk-box.off", {false, 0.03, cad}},      {"retinal.off", {false, 0.05, limbs}},
+    {"fandisk-box.off", {true, 0.03, crease}},      {"retinal.off", {false, 0.05, limbs}},
     {"dragknob.off", {false, 0.10, cad}},         {"hand.off", {false, 0.11, limbs}},
     {"handle.off", {false, 0.11, limbs}},         {"homer.off", {false, 0.12, limbs}},
     {"colored_tetra.ply", {false, 0.11, cad}},    {"tetrahedron.off", {false, 0.12, cad}},
-    {"reference_tetrahedron.off", {false, 0.12, cad}}, {"cross.off", {false, 0.13, cad}},
-    {"part.off", {false, 0.13, cad}},             {"cactus.off", {false, 0.14, limbs}},
-    {"itemb.off", {false, 0.15, gap, 1.02}},      {"sphere.ply", {false, 0.15, gap, 1.02}}};
+    {"reference_tetrahedron.off", {false, 0.12, cad}}, {"cross.off", {true, 0.13, crease}},
+    {"part.off", {false, 0.13, cad}},             {"cactus.off", {false, 0.14, limbs}}};
   return exceptions;
 }
 

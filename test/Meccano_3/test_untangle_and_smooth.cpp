@@ -152,10 +152,13 @@ struct Plane_sliding
   bool move(std::uint32_t v, double du, double dv, Vec3& x)
   {
     x = {points[v][0] + du, points[v][1] + dv, 0.};
-    pending[v] = x;
     return true;
   }
-  void commit(std::uint32_t) {}
+  bool commit(std::uint32_t v)
+  {
+    pending[v] = {};
+    return true;
+  }
 };
 
 TEST(UntangleAndSmooth, SlidingVerticesStayOnTheirSurface)

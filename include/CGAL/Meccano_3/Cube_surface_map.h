@@ -102,7 +102,7 @@ public:
     triangles_.clear();
     patch_.clear();
     tree_.reset();
-    flat_tree_.reset();
+    for(auto& tree : flat_trees_) tree.reset();
   }
 
   /// \name The piecewise linear map
@@ -134,11 +134,11 @@ public:
   {
     Index t = hint;
     if(t != none && patch_[t] == face && walk(face, c, t, bary)) return t;
-    const auto closest = flat_tree_->closest_point_and_primitive(typename K::Point_3(c[0], c[1], c[2]));
-    t = static_cast<Index>(closest.second - flat_triangles_.begin());
-    // The closest triangle may lie on the adjacent face when c is on a cube edge: its own face's
-    // coordinates serve, the border being shared.
-    barycentric(t, patch_[t], c, bary);
+    // One tree per face: on a cube edge, the closest triangle of all could lie on the adjacent face,
+    // and the walks that start from the answer must start in `face`.
+    const auto closest = flat_trees_[face]->closest_point_and_primitive(typename K::Point_3(c[0], c[1], c[2]));
+    t = flat_index_[face][closest.second - flat_triangles_[face].begin()];
+    barycentric(t, face, c, bary);
     clamp(bary);
     return t;
   }
@@ -209,6 +209,18 @@ public:
     auto cross2 = [&](const Point& p, const Point& q, const Point& r) {
       return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
     };
+    // Along the face's border (a cube edge) the crossings are the map's vertices on the segment, where
+    // a walk would stop at the first one: they are found as the vertices "in" the flat triangle (a, b, a).
+    for(int axis : {a1, a2})
+      if(a[axis] == b[axis] && (a[axis] == 0. || a[axis] == 1.)) {
+        const int other = axis == a1 ? a2 : a1;
+        for_each_vertex_in(face, a, b, a, hint, [&](Index v) {
+          const Point& p = cube_[v];
+          const double s = (p[other] - a[other]) / (b[other] - a[other]);
+          if(p[axis] == a[axis] && s > 0 && s < 1) f(points_[v], s);
+        });
+        return;
+      }
     std::array<double, 3> bary;
     Index t = locate(face, a, bary, hint);
     Index previous = none;
@@ -470,15 +482,21 @@ private:
       return typename K::Triangle_3(point(t[0]), point(t[1]), point(t[2]));
     };
     triangle_3_.clear();
-    flat_triangles_.clear();
-    for(const auto& t : triangles_) {
-      triangle_3_.push_back(triangle(points_, t));
-      flat_triangles_.push_back(triangle(cube_, t));
+    for(int f = 1; f <= 6; ++f) {
+      flat_triangles_[f].clear();
+      flat_index_[f].clear();
+    }
+    for(Index t = 0; t < triangles_.size(); ++t) {
+      triangle_3_.push_back(triangle(points_, triangles_[t]));
+      flat_triangles_[patch_[t]].push_back(triangle(cube_, triangles_[t]));
+      flat_index_[patch_[t]].push_back(t);
     }
     tree_ = std::make_unique<Tree>(triangle_3_.begin(), triangle_3_.end());
     tree_->accelerate_distance_queries();
-    flat_tree_ = std::make_unique<Tree>(flat_triangles_.begin(), flat_triangles_.end());
-    flat_tree_->accelerate_distance_queries();
+    for(int f = 1; f <= 6; ++f) {
+      flat_trees_[f] = std::make_unique<Tree>(flat_triangles_[f].begin(), flat_triangles_[f].end());
+      flat_trees_[f]->accelerate_distance_queries();
+    }
   }
 
   using Triangle_iterator = typename std::vector<typename K::Triangle_3>::const_iterator;
@@ -489,8 +507,12 @@ private:
   std::vector<std::uint8_t> patch_;
   std::vector<char> border_;
   std::vector<Index> neighbor_; // per halfedge, the triangle across it
-  std::vector<typename K::Triangle_3> triangle_3_, flat_triangles_;
-  std::unique_ptr<Tree> tree_, flat_tree_;
+  std::vector<typename K::Triangle_3> triangle_3_;
+  std::unique_ptr<Tree> tree_;
+  // The flattened triangles of each face (index 1..6), their triangle ids and their trees.
+  std::array<std::vector<typename K::Triangle_3>, 7> flat_triangles_;
+  std::array<std::vector<Index>, 7> flat_index_;
+  std::array<std::unique_ptr<Tree>, 7> flat_trees_;
 };
 
 } // namespace Meccano_3

@@ -26,8 +26,8 @@ namespace Meccano_3 {
 /// they move: they remain the mesh's volume parametrization, which a move never inverts (every
 /// tetrahedron around the vertex stays positively oriented in the cube). A move is also refused when
 /// a boundary triangle around the vertex would leave the surface by more than the tolerance, measured
-/// as `refine_to_surface()` measures it: at the surface vertices it covers, where its edges cross the
-/// surface's edges, at its centroid and at the midpoints of its edges through the vertex.
+/// as `refine_to_surface()` measures it: at the surface vertices it covers and where its edges cross
+/// the surface's edges.
 template <class K>
 class Cube_surface_sliding
 {
@@ -71,6 +71,19 @@ public:
     for(std::uint32_t t = 0; t < tetrahedra.size(); ++t)
       for(std::uint32_t v : tetrahedra[t])
         if(face_[v]) star_[fill[v]++] = t;
+    // Every vertex's triangle of the map, each found by a short walk from a neighbour's.
+    std::array<Index, 7> last_on_face;
+    last_on_face.fill(Cube_surface_map<K>::none);
+    for(const auto& t : boundary_triangles)
+      for(std::uint32_t v : t) {
+        if(triangle_[v] != Cube_surface_map<K>::none) continue;
+        const int f = face_[v];
+        Index hint = last_on_face[f];
+        for(std::uint32_t w : t)
+          if(triangle_[w] != Cube_surface_map<K>::none && face_[w] == f) hint = triangle_[w];
+        std::array<double, 3> bary;
+        triangle_[v] = last_on_face[f] = map_.locate(f, cube_[v], bary, hint);
+      }
   }
 
   /// The freedom of each vertex for `untangle_and_smooth()`: inner vertices FREE, vertices inside a
@@ -90,9 +103,7 @@ public:
     std::array<double, 3> bary;
     triangle_[v] = map_.locate(f, cube_[v], bary, triangle_[v]);
     const auto& tri = map_.triangles()[triangle_[v]];
-    // The triangle's own face gives the coordinates (it may be the other face at a cube edge).
-    const int g = map_.patches()[triangle_[v]];
-    const int a1 = (face_axis(g) + 1) % 3, a2 = (face_axis(g) + 2) % 3;
+    const int a1 = (face_axis(f) + 1) % 3, a2 = (face_axis(f) + 2) % 3;
     const auto& c = map_.cube_points();
     const auto& P = map_.surface_points();
     const double x0 = c[tri[0]][a1], y0 = c[tri[0]][a2], x1 = c[tri[1]][a1], y1 = c[tri[1]][a2];
@@ -107,9 +118,8 @@ public:
       J[0] = along[axis];
       J[1] = {0., 0., 0.};
     } else {
-      const int b1 = (face_axis(f) + 1) % 3, b2 = (face_axis(f) + 2) % 3;
-      J[0] = along[b1];
-      J[1] = along[b2];
+      J[0] = along[a1];
+      J[1] = along[a2];
     }
   }
 
@@ -142,25 +152,30 @@ public:
     const auto& tri = map_.triangles()[t];
     const auto& P = map_.surface_points();
     position = bary[0] * P[tri[0]] + bary[1] * P[tri[1]] + bary[2] * P[tri[2]];
-    if(!close_to_surface(v, c, position, t)) return false;
-    pending_[v] = {c, t};
+    pending_[v] = {c, position, t};
     return true;
   }
 
-  void commit(std::uint32_t v)
+  /// Takes the last move of v if its boundary triangles stay within the tolerance.
+  bool commit(std::uint32_t v)
   {
-    cube_[v] = pending_[v].first;
-    triangle_[v] = pending_[v].second;
+    const Pending& p = pending_[v];
+    if(!close_to_surface(v, p.cube_point, p.position, p.triangle)) return false;
+    cube_[v] = p.cube_point;
+    triangle_[v] = p.triangle;
+    return true;
   }
 
 private:
   // Are the boundary triangles around v, with v at cube point c and position x, within the tolerance
-  // of the surface: the surface vertices whose cube points they cover, and phi at their centroid and
-  // at the midpoints of their edges through v?
+  // of the surface? The error is piecewise linear on the overlay of a triangle with the face's
+  // parameter triangulation, so it is largest at the overlay's vertices: the surface vertices that
+  // the triangle covers and the crossings of its edges (it is zero at the triangle's corners).
   bool close_to_surface(std::uint32_t v, const Point& c, const Point& x, Index hint) const
   {
     using namespace internal;
-    // A hint per cube face: a vertex on a cube edge has triangles on two faces.
+    // A hint per cube face: a vertex on a cube edge has triangles on two faces, and the other face's
+    // hint comes from a neighbour located there (a tree query otherwise).
     std::array<Index, 7> face_hint;
     face_hint.fill(Cube_surface_map<K>::none);
     face_hint[map_.patches()[hint]] = hint;
@@ -171,32 +186,20 @@ private:
       for(int i = 0; i < 3; ++i) {
         cp[i] = t[i] == v ? c : cube_[t[i]];
         xp[i] = t[i] == v ? x : positions_[t[i]];
+        if(face_hint[f] == Cube_surface_map<K>::none && triangle_[t[i]] != Cube_surface_map<K>::none &&
+           map_.patches()[triangle_[t[i]]] == f)
+          face_hint[f] = triangle_[t[i]];
       }
       Vec3 normal = cross(xp[1] - xp[0], xp[2] - xp[0]);
       const double length = norm(normal);
       if(!(length > 0)) return false;
       normal = (1. / length) * normal;
-      const int i = t[0] == v ? 0 : t[1] == v ? 1 : 2;
       const bool parametric = measure_ == Surface_error::PARAMETRIC;
       // The error at a cube point given by its barycentric coordinates b in the triangle.
       auto error = [&](const Point& surface_point, const std::array<double, 3>& b) {
         const Point linear = b[0] * xp[0] + b[1] * xp[1] + b[2] * xp[2];
         return parametric ? norm(surface_point - linear) : std::abs(dot(surface_point - linear, normal));
       };
-      // The centroid and the midpoints of the edges through v.
-      std::array<std::array<double, 3>, 3> samples{};
-      samples[0] = {1. / 3., 1. / 3., 1. / 3.};
-      samples[1][i] = samples[1][(i + 1) % 3] = .5;
-      samples[2][i] = samples[2][(i + 2) % 3] = .5;
-      for(const auto& b : samples) {
-        const Point s = b[0] * cp[0] + b[1] * cp[1] + b[2] * cp[2];
-        std::array<double, 3> in;
-        const Index at = map_.locate(f, s, in, face_hint[f]);
-        face_hint[f] = at;
-        const auto& tri = map_.triangles()[at];
-        const auto& P = map_.surface_points();
-        if(error(in[0] * P[tri[0]] + in[1] * P[tri[1]] + in[2] * P[tri[2]], b) > tolerance_) return false;
-      }
       // The surface vertices it covers and the crossings of its three edges (the edge opposite v keeps
       // its crossings, but the triangle moves): where the piecewise linear error is largest.
       const int a1 = (face_axis(f) + 1) % 3, a2 = (face_axis(f) + 2) % 3;
@@ -247,7 +250,12 @@ private:
   double tolerance_;
   Surface_error measure_;
   std::vector<Index> triangle_;
-  std::vector<std::pair<Point, Index>> pending_;
+  struct Pending
+  {
+    Point cube_point, position;
+    Index triangle;
+  };
+  std::vector<Pending> pending_;
   std::vector<std::size_t> star_begin_, fan_begin_;
   std::vector<std::uint32_t> star_, fan_;
 };

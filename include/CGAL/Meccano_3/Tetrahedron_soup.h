@@ -22,6 +22,10 @@
 #include <type_traits>
 #include <vector>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
+
 namespace CGAL {
 namespace Meccano_3 {
 
@@ -53,6 +57,46 @@ struct Default_mesh_complex_3
   using type = CGAL::Mesh_complex_3_in_triangulation_3<Triangulation>;
 };
 
+namespace internal {
+
+// One face of one tetrahedron (face i is opposite vertex i): its sorted vertex triple (a, b, c) packed
+// in two words, so that sorting compares two integers, and 4 t + i.
+struct Face_use
+{
+  std::uint64_t ab, c_use;
+  std::array<std::uint32_t, 3> key() const { return {std::uint32_t(ab >> 32), std::uint32_t(ab), std::uint32_t(c_use >> 32)}; }
+  std::uint32_t tet() const { return std::uint32_t(c_use) >> 2; }
+  int face() const { return int(c_use & 3); }
+  bool same_face(const Face_use& o) const { return ab == o.ab && (c_use >> 32) == (o.c_use >> 32); }
+  bool operator<(const Face_use& o) const { return ab != o.ab ? ab < o.ab : c_use < o.c_use; }
+};
+
+// The faces of all tetrahedra, sorted: the uses of one face are consecutive, in tetrahedron order.
+// The keys are distinct, so the parallel sort gives the same order as a sequential one.
+template <class TetrahedronRange>
+std::vector<Face_use> sorted_face_uses(const TetrahedronRange& tetrahedra)
+{
+  std::vector<Face_use> uses;
+  uses.reserve(4 * tetrahedra.size());
+  std::uint32_t t = 0;
+  for(const auto& tet : tetrahedra) {
+    for(std::uint32_t i = 0; i < 4; ++i) {
+      std::array<std::uint32_t, 3> key{tet[(i + 1) % 4], tet[(i + 2) % 4], tet[(i + 3) % 4]};
+      std::sort(key.begin(), key.end());
+      uses.push_back({(std::uint64_t(key[0]) << 32) | key[1], (std::uint64_t(key[2]) << 32) | (4 * t + i)});
+    }
+    ++t;
+  }
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_sort(uses.begin(), uses.end());
+#else
+  std::sort(uses.begin(), uses.end());
+#endif
+  return uses;
+}
+
+} // namespace internal
+
 /// \ingroup PkgMeccano3Ref
 /// The faces of `tetrahedra` that belong to one tetrahedron only, oriented outward (for positively
 /// oriented tetrahedra), in the order of the tetrahedra. `overshared_faces` receives the number of
@@ -63,27 +107,13 @@ std::vector<std::array<std::uint32_t, 3>> boundary_faces(const TetrahedronRange&
 {
   // Face i of (v0, v1, v2, v3) is opposite v_i, listed so that its normal points out of the tetrahedron.
   static const int face_vertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  struct Face_use { std::array<std::uint32_t, 3> key; std::uint32_t tet; std::uint8_t face; };
-  std::vector<Face_use> uses;
-  uses.reserve(4 * tetrahedra.size());
-  std::uint32_t t = 0;
-  for(const auto& tet : tetrahedra) {
-    for(std::uint8_t i = 0; i < 4; ++i) {
-      std::array<std::uint32_t, 3> key{tet[face_vertex[i][0]], tet[face_vertex[i][1]], tet[face_vertex[i][2]]};
-      std::sort(key.begin(), key.end());
-      uses.push_back({key, t, i});
-    }
-    ++t;
-  }
-  std::sort(uses.begin(), uses.end(), [](const Face_use& a, const Face_use& b) {
-    return a.key != b.key ? a.key < b.key : (a.tet != b.tet ? a.tet < b.tet : a.face < b.face);
-  });
+  const auto uses = internal::sorted_face_uses(tetrahedra);
   std::vector<std::pair<std::uint32_t, std::uint8_t>> single;
   std::size_t overshared = 0;
   for(std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;
-    while(j < uses.size() && uses[j].key == uses[i].key) ++j;
-    if(j - i == 1) single.emplace_back(uses[i].tet, uses[i].face);
+    while(j < uses.size() && uses[j].same_face(uses[i])) ++j;
+    if(j - i == 1) single.emplace_back(uses[i].tet(), std::uint8_t(uses[i].face()));
     else if(j - i > 2) ++overshared;
     i = j;
   }
@@ -137,19 +167,7 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3,
   }
 
   // Faces of the tetrahedra, matched in pairs; the single ones are the boundary.
-  struct Face_use { std::array<std::uint32_t, 3> key; std::uint32_t tet; int face; };
-  std::vector<Face_use> uses;
-  uses.reserve(4 * soup.tetrahedra.size());
-  for(std::uint32_t t = 0; t < soup.tetrahedra.size(); ++t)
-    for(int i = 0; i < 4; ++i) {
-      std::array<std::uint32_t, 3> key{soup.tetrahedra[t][(i + 1) % 4], soup.tetrahedra[t][(i + 2) % 4],
-                                       soup.tetrahedra[t][(i + 3) % 4]};
-      std::sort(key.begin(), key.end());
-      uses.push_back({key, t, i});
-    }
-  std::sort(uses.begin(), uses.end(), [](const Face_use& a, const Face_use& b) {
-    return a.key != b.key ? a.key < b.key : (a.tet != b.tet ? a.tet < b.tet : a.face < b.face);
-  });
+  const auto uses = internal::sorted_face_uses(soup.tetrahedra);
   // Patch ids of the boundary triangles, by sorted vertex triple.
   std::vector<std::pair<std::array<std::uint32_t, 3>, int>> patches;
   for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
@@ -169,26 +187,27 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3,
   std::vector<Edge_use> edges;
   for(std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;
-    while(j < uses.size() && uses[j].key == uses[i].key) ++j;
+    while(j < uses.size() && uses[j].same_face(uses[i])) ++j;
     if(j - i == 2) {
-      tds.set_adjacency(cells[uses[i].tet], uses[i].face, cells[uses[i + 1].tet], uses[i + 1].face);
+      tds.set_adjacency(cells[uses[i].tet()], uses[i].face(), cells[uses[i + 1].tet()], uses[i + 1].face());
     } else if(j - i == 1) {
-      const Cell_handle c = cells[uses[i].tet];
-      const int f = uses[i].face;
+      const Cell_handle c = cells[uses[i].tet()];
+      const int f = uses[i].face();
+      const std::array<std::uint32_t, 3> face_key = uses[i].key();
       const Cell_handle o = (f == 0 || f == 2)
                               ? tds.create_cell(tr.infinite_vertex(), c->vertex((f + 2) % 4), c->vertex((f + 1) % 4), c->vertex((f + 3) % 4))
                               : tds.create_cell(tr.infinite_vertex(), c->vertex((f + 3) % 4), c->vertex((f + 1) % 4), c->vertex((f + 2) % 4));
       tds.set_adjacency(c, f, o, 0);
       if(tr.infinite_vertex()->cell() == Cell_handle()) tr.infinite_vertex()->set_cell(o);
-      const auto patch = std::lower_bound(patches.begin(), patches.end(), std::make_pair(uses[i].key, INT_MIN));
-      const int id = patch != patches.end() && patch->first == uses[i].key ? patch->second : 0;
+      const auto patch = std::lower_bound(patches.begin(), patches.end(), std::make_pair(face_key, INT_MIN));
+      const int id = patch != patches.end() && patch->first == face_key ? patch->second : 0;
       c->set_surface_patch_index(f, Patch(id));
       o->set_surface_patch_index(0, Patch(id));
-      for(std::uint32_t x : uses[i].key) {
+      for(std::uint32_t x : face_key) {
         handles[x]->set_dimension(2);
         handles[x]->set_index(Patch(id));
       }
-      const std::uint32_t* key = uses[i].key.data();
+      const std::uint32_t* key = face_key.data();
       // Face k of the infinite cell (k = 1, 2, 3) holds the infinite vertex and two finite ones.
       for(int k = 1; k < 4; ++k) {
         std::uint32_t e[2];

@@ -28,6 +28,10 @@
 #include <limits>
 #include <vector>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_for.h>
+#endif
+
 namespace CGAL {
 namespace Meccano_3 {
 
@@ -115,30 +119,59 @@ struct Mesh_quality
 template <class PointRange, class TetrahedronRange>
 Mesh_quality measure_mesh_quality(const PointRange& points, const TetrahedronRange& tetrahedra)
 {
+  // Fixed chunks, measured in parallel and merged in order: the figures do not depend on the threads.
+  const std::size_t count = tetrahedra.size(), chunk = 16384, chunks = (count + chunk - 1) / chunk;
+  std::vector<Mesh_quality> parts(chunks);
+  std::vector<double> sums(chunks, 0.);
+  auto measure_chunk = [&](std::size_t k) {
+    Mesh_quality& m = parts[k];
+    m.min_mean_ratio = std::numeric_limits<double>::infinity();
+    m.min_dihedral_angle = 180.;
+    for(std::size_t i = k * chunk; i < std::min(count, (k + 1) * chunk); ++i) {
+      const auto& t = tetrahedra[i];
+      const auto &a = points[t[0]], &b = points[t[1]], &c = points[t[2]], &d = points[t[3]];
+      const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
+      if(o == CGAL::NEGATIVE) ++m.inverted;
+      else if(o == CGAL::COPLANAR) ++m.degenerate;
+      double q = mean_ratio(a, b, c, d);
+      if(o == CGAL::COPLANAR) q = 0.; // trust the exact predicate over the rounded volume
+      else if((q > 0) != (o == CGAL::POSITIVE)) q = -q;
+      ++m.tetrahedra;
+      sums[k] += q;
+      m.min_mean_ratio = std::min(m.min_mean_ratio, q);
+      if(q < 0.1) ++m.below_0_1;
+      if(q < 0.2) ++m.below_0_2;
+      if(q < 0.3) ++m.below_0_3;
+      if(q > 0) ++m.histogram[std::min<std::size_t>(19, static_cast<std::size_t>(q * 20.))];
+      for(double angle : dihedral_angles(a, b, c, d)) {
+        m.min_dihedral_angle = std::min(m.min_dihedral_angle, angle);
+        m.max_dihedral_angle = std::max(m.max_dihedral_angle, angle);
+      }
+    }
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(std::size_t(0), chunks, measure_chunk);
+#else
+  for(std::size_t k = 0; k < chunks; ++k) measure_chunk(k);
+#endif
   Mesh_quality m;
   m.vertices = points.size();
   m.min_mean_ratio = std::numeric_limits<double>::infinity();
   m.min_dihedral_angle = 180.;
   double sum = 0.;
-  for(const auto& t : tetrahedra) {
-    const auto &a = points[t[0]], &b = points[t[1]], &c = points[t[2]], &d = points[t[3]];
-    const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
-    if(o == CGAL::NEGATIVE) ++m.inverted;
-    else if(o == CGAL::COPLANAR) ++m.degenerate;
-    double q = mean_ratio(a, b, c, d);
-    if(o == CGAL::COPLANAR) q = 0.; // trust the exact predicate over the rounded volume
-    else if((q > 0) != (o == CGAL::POSITIVE)) q = -q;
-    ++m.tetrahedra;
-    sum += q;
-    m.min_mean_ratio = std::min(m.min_mean_ratio, q);
-    if(q < 0.1) ++m.below_0_1;
-    if(q < 0.2) ++m.below_0_2;
-    if(q < 0.3) ++m.below_0_3;
-    if(q > 0) ++m.histogram[std::min<std::size_t>(19, static_cast<std::size_t>(q * 20.))];
-    for(double angle : dihedral_angles(a, b, c, d)) {
-      m.min_dihedral_angle = std::min(m.min_dihedral_angle, angle);
-      m.max_dihedral_angle = std::max(m.max_dihedral_angle, angle);
-    }
+  for(std::size_t k = 0; k < chunks; ++k) {
+    const Mesh_quality& p = parts[k];
+    m.tetrahedra += p.tetrahedra;
+    m.inverted += p.inverted;
+    m.degenerate += p.degenerate;
+    m.below_0_1 += p.below_0_1;
+    m.below_0_2 += p.below_0_2;
+    m.below_0_3 += p.below_0_3;
+    for(std::size_t h = 0; h < m.histogram.size(); ++h) m.histogram[h] += p.histogram[h];
+    m.min_mean_ratio = std::min(m.min_mean_ratio, p.min_mean_ratio);
+    m.min_dihedral_angle = std::min(m.min_dihedral_angle, p.min_dihedral_angle);
+    m.max_dihedral_angle = std::max(m.max_dihedral_angle, p.max_dihedral_angle);
+    sum += sums[k];
   }
   if(m.tetrahedra == 0) {
     m.min_mean_ratio = 0.;

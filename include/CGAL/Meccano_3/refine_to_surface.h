@@ -32,7 +32,8 @@ enum class Surface_error
 {
   /// The largest |phi(x) - L_F(x)| over F, where L_F interpolates phi linearly on F: phi is piecewise
   /// linear, so this maximum is attained at the surface vertices whose cube points lie in F and where
-  /// F's edges cross the surface's edges, and both are measured (F's edge midpoints too). As every
+  /// F's edges cross the surface's edges, and both are measured (which covers the edge midpoints of the
+  /// reference definition, and judges the faces with no surface vertex inside). As every
   /// point of the mesh boundary, L_F(x), is that close to the surface point phi(x) and conversely, the
   /// largest value over the boundary faces bounds the two-sided Hausdorff distance between the mesh
   /// boundary and the surface. The reference definition, with the crossings added.
@@ -265,9 +266,9 @@ private:
   }
 
   // The approximation error of boundary face j of leaf e (on cube face f) at the surface points
-  // [first, last) whose cube points lie in it, and at its edge midpoints.
-  // The error of face j of e, or as soon as it exceeds `stop_above` a lower bound above it (the face
-  // is bisected anyway): the cheap measures first, the crossings last.
+  // [first, last) whose cube points lie in it and where its edges cross the surface's edges; as soon
+  // as it exceeds `stop_above`, a lower bound above it (the face is bisected anyway): the points
+  // first, the crossings (which cost a walk) last.
   double face_error(Index e, int j, int f, const std::size_t* first, const std::size_t* last, double stop_above)
   {
     using namespace internal;
@@ -293,14 +294,6 @@ private:
         const double l0 = orient2(p, b, c) / area, l1 = orient2(a, p, c) / area, l2 = 1. - l0 - l1;
         error = std::max(error, norm(map_.surface_points()[*it] - (l0 * q[0] + l1 * q[1] + l2 * q[2])));
       }
-    }
-    // F's edge midpoints.
-    for(int k = 0; k < 3 && error <= stop_above; ++k) {
-      const auto& x = mesh_.point(v[k]);
-      const auto& y = mesh_.point(v[(k + 1) % 3]);
-      const std::array<double, 3> mid{(x[0] + y[0]) / 2, (x[1] + y[1]) / 2, (x[2] + y[2]) / 2};
-      const Vec3 gap = image(f, mid, image_of[k]->triangle).point - 0.5 * (q[k] + q[(k + 1) % 3]);
-      error = std::max(error, geometric && length > 0 ? std::abs(dot(gap, normal)) : norm(gap));
     }
     // The crossings of F's edges with the surface's edges. PARAMETRIC: phi - L_F is largest along the
     // edges there, so that with the vertices inside this is the maximum over F of the piecewise
@@ -455,7 +448,8 @@ private:
 /// Refines `mesh` (the nested mesh of the unit cube) until the image by `map` of its boundary
 /// triangulation approximates the surface within `options.tolerance`, as measured by
 /// `options.measure` (see `Surface_error`): for every boundary face F, at every surface vertex whose
-/// cube point lies in F and at F's edge midpoints, so that faces with no vertex inside are judged too.
+/// cube point lies in F and where F's edges cross the surface's edges, so that faces with no vertex
+/// inside are judged too.
 /// Marking and bisection alternate, level after level; then the interior size and grading limits apply.
 template <class K>
 Surface_refinement_report refine_to_surface(Nested_tetrahedral_mesh& mesh, const Cube_surface_map<K>& map,

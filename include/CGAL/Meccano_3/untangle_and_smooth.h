@@ -78,10 +78,19 @@ struct No_sliding
 {
   void tangent(std::uint32_t, std::array<double, 3>* J) const { J[0] = J[1] = {0., 0., 0.}; }
   bool move(std::uint32_t, double, double, std::array<double, 3>&) const { return false; }
-  void commit(std::uint32_t) const {}
+  bool commit(std::uint32_t) const { return false; }
 };
 
 namespace internal {
+
+// x^p, by products when p is a small whole number (the default powers), std::pow otherwise.
+inline double power(double x, double p)
+{
+  if(!(p > 0 && p <= 16 && p == std::floor(p))) return std::pow(x, p);
+  double result = x;
+  for(int i = 1; i < int(p); ++i) result *= x;
+  return result;
+}
 
 // The objective of one tetrahedron (a, b, c, x) in x, positively oriented when valid:
 // eta = |S|^2 / (3 h(sigma)^(2/3)), S = A W^-1, with its gradient and Hessian in x.
@@ -112,10 +121,10 @@ struct Tetrahedron_term
     const double r = std::sqrt(sg * sg + 4. * delta * delta);
     const double h = sg > 0 ? 0.5 * (sg + r) : 2. * delta * delta / (r - sg); // no cancellation
     if(!(h > 0)) return std::numeric_limits<double>::infinity();
-    const double h13 = std::cbrt(h), h23 = h13 * h13;
+    const double h13 = cube_root(h), h23 = h13 * h13;
     const double D = 3. * h23;
     const double eta = F / D;
-    const double value = p == 1. ? eta : std::pow(eta, p);
+    const double value = p == 1. ? eta : power(eta, p);
     if(!gradient) return value;
     const double h1 = r > 0 ? 0.5 * (1. + sg / r) : 0.5;
     const double h2 = r > 0 ? 2. * delta * delta / (r * r * r) : 0.;
@@ -126,8 +135,8 @@ struct Tetrahedron_term
     const Vec3 ge = a1 * d + a2 * s;
     // hess eta = 3 I / D - 3 (d s^T + s d^T) dD / D^2 + (2 F dD^2 / D^3 - F ddD / D^2) s s^T
     const double b1 = -3. * dD / (D * D), b2 = 2. * F * dD * dD / (D * D * D) - F * ddD / (D * D);
-    const double w = p == 1. ? 1. : p * std::pow(eta, p - 1.);
-    const double w2 = p == 1. ? 0. : p * (p - 1.) * std::pow(eta, p - 2.);
+    const double w = p == 1. ? 1. : p * value / eta;
+    const double w2 = p == 1. ? 0. : (p - 1.) * w / eta;
     for(int i = 0; i < 3; ++i) {
       (*gradient)[i] += w * ge[i];
       for(int j = 0; j < 3; ++j)
@@ -203,7 +212,9 @@ inline bool newton_direction(double (*H)[3], const Vec3& g, int n, Vec3& d)
 ///     position along its two local coordinates (the second one zero for a vertex on a curve);
 ///   `bool move(std::uint32_t v, double du, double dv, std::array<double,3>& position)`: the position
 ///     after the displacement (du, dv) of its local coordinates, or false if it is not allowed;
-///   `void commit(std::uint32_t v)`: keeps the last position computed by `move` for v.
+///   `bool commit(std::uint32_t v)`: keeps the last position computed by `move` for v, or returns
+///     false if it is refused after all (a costlier check, made only for the moves that the
+///     objective would take).
 template <class Sliding = No_sliding>
 Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points,
                                       const std::vector<std::array<std::uint32_t, 4>>& tetrahedra,
@@ -235,15 +246,30 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
     const Vec3 ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
     const double det = dot(ab, cross(ac, ad));
     const double squares = dot(ab, ab) + dot(ac, ac) + dot(ad, ad) + dot(bc, bc) + dot(bd, bd) + dot(cd, cd);
-    const double q = squares > 0 ? 12. * std::cbrt(0.25 * det * det) / squares : 0.;
+    const double q = squares > 0 ? 12. * cube_root(0.25 * det * det) / squares : 0.;
     return det > 0 ? q : -q;
   };
+  // f(i) for i in [0, count), in parallel when asked and worth it (f must not depend on the order).
+  auto for_each_index = [&](std::size_t count, auto&& f) {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(options.parallel && count > 256) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 64), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+      });
+      return;
+    }
+#endif
+    for(std::size_t i = 0; i < count; ++i) f(i);
+  };
+  // The quality of every tetrahedron, kept up to date after each sweep (only the stars of the
+  // visited vertices change), and its summary, summed in a fixed order.
+  std::vector<double> quality(tetrahedra.size());
+  for_each_index(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
   auto measure = [&](std::size_t& inverted, double& min_q, double& mean_q) {
     inverted = 0;
     min_q = INFINITY;
     double sum = 0;
-    for(const auto& t : tetrahedra) {
-      const double q = quality_of(t);
+    for(double q : quality) {
       inverted += !(q > 0);
       min_q = std::min(min_q, q);
       sum += q;
@@ -345,16 +371,15 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
         } else {
           x = points[v] + alpha * direction;
         }
-        if(objective(x, nullptr, nullptr) < value) {
+        if(objective(x, nullptr, nullptr) < value && (!slides || sliding->commit(v))) {
           step_taken = x - points[v];
           points[v] = x;
-          if(slides) sliding->commit(v);
           moved = true;
           break;
         }
       }
-      // Converged: no descent, or a step below a millionth of the star's size.
-      if(!moved || dot(step_taken, step_taken) < 1e-12 * std::cbrt(square_size)) return;
+      // Converged: no descent, or a step below a thousandth of the star's size.
+      if(!moved || dot(step_taken, step_taken) < 1e-6 * std::cbrt(square_size)) return;
     }
   };
 
@@ -362,37 +387,35 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   std::size_t inverted = report.inverted_before;
   int stalled = 0;
   std::vector<char> active(n, 1);
-  std::vector<std::uint32_t> batch;
+  std::vector<std::uint32_t> batch, visited;
   for(report.sweeps = 0; report.sweeps < options.max_sweeps;) {
-    if(report.sweeps >= options.full_sweeps) {
+    const bool full = report.sweeps < options.full_sweeps;
+    if(!full) {
       std::fill(active.begin(), active.end(), 0);
-      for(const auto& t : tetrahedra)
-        if(quality_of(t) < options.active_quality)
-          for(std::uint32_t v : t) active[v] = 1;
+      for(std::size_t t = 0; t < tetrahedra.size(); ++t)
+        if(quality[t] < options.active_quality)
+          for(std::uint32_t v : tetrahedra[t]) active[v] = 1;
     }
     ++report.sweeps;
-    std::size_t visited = 0;
+    visited.clear();
     for(const auto& vertices : classes) {
       batch.clear();
       for(std::uint32_t v : vertices)
         if(active[v]) batch.push_back(v);
-      visited += batch.size();
-#ifdef CGAL_LINKED_WITH_TBB
-      if(options.parallel && batch.size() > 256) {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.size(), 64),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                            for(std::size_t i = r.begin(); i != r.end(); ++i) optimize_vertex(batch[i]);
-                          });
-        continue;
-      }
-#endif
-      for(std::uint32_t v : batch) optimize_vertex(v);
+      visited.insert(visited.end(), batch.begin(), batch.end());
+      for_each_index(batch.size(), [&](std::size_t i) { optimize_vertex(batch[i]); });
+    }
+    if(full) {
+      for_each_index(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
+    } else {
+      for(std::uint32_t v : visited)
+        for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k) quality[star[k]] = quality_of(tetrahedra[star[k]]);
     }
     const double previous_min = min_q, previous_mean = mean_q;
     const std::size_t previous_inverted = inverted;
     measure(inverted, min_q, mean_q);
     report.inverted_per_sweep.push_back(inverted);
-    report.moved_per_sweep.push_back(visited);
+    report.moved_per_sweep.push_back(visited.size());
     report.min_quality_per_sweep.push_back(min_q);
     const bool slow = inverted >= previous_inverted && min_q - previous_min < options.stop_improvement &&
                       mean_q - previous_mean < options.stop_improvement;

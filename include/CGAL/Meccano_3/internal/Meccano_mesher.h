@@ -27,6 +27,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -216,23 +217,20 @@ private:
     r.seconds_of(Meccano_stage::OPTIMIZATION) = timed([&] {
       Untangling_options options;
       options.max_sweeps = settings_.max_sweeps;
-      std::vector<Vertex_freedom> freedom(volume.positions.size(), Vertex_freedom::FREE);
-      for(std::size_t v = 0; v < freedom.size(); ++v)
-        if(volume.leaves.vertex_face[v]) freedom[v] = Vertex_freedom::FIXED;
+      std::vector<Vertex_freedom> freedom = fixed_boundary(volume);
       r.untangling = untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, options);
       r.sliding = r.untangling;
+      // The sliding constraint lives across the runs (it keeps each vertex's triangle of the map as
+      // a hint), until a repair changes the mesh.
+      std::unique_ptr<Cube_surface_sliding<K>> sliding;
       auto run = [&](const Untangling_options& o) {
-        if(!settings_.boundary_sliding) {
-          freedom.assign(volume.positions.size(), Vertex_freedom::FREE);
-          for(std::size_t v = 0; v < freedom.size(); ++v)
-            if(volume.leaves.vertex_face[v]) freedom[v] = Vertex_freedom::FIXED;
-          return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, o);
-        }
-        Cube_surface_sliding<K> sliding(map, volume.cube_points, volume.leaves.vertex_face, volume.leaves.tetrahedra,
-                                        volume.positions, volume.leaves.boundary_triangles,
-                                        volume.leaves.boundary_patches, settings_.internal_tolerance(r.tolerance),
-                                        settings_.surface_error);
-        return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, sliding.freedom(), o, &sliding);
+        if(!settings_.boundary_sliding) return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, o);
+        if(!sliding)
+          sliding = std::make_unique<Cube_surface_sliding<K>>(
+            map, volume.cube_points, volume.leaves.vertex_face, volume.leaves.tetrahedra, volume.positions,
+            volume.leaves.boundary_triangles, volume.leaves.boundary_patches, settings_.internal_tolerance(r.tolerance),
+            settings_.surface_error);
+        return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, sliding->freedom(), o, sliding.get());
       };
       options.full_sweeps = 1; // one sweep over every vertex with the boundary free, then the worst only
       if(settings_.boundary_sliding) r.sliding = run(options);
@@ -247,11 +245,22 @@ private:
         if(r.repair_rounds == settings_.repair_rounds) break;
         ++r.repair_rounds;
         bisect_inverted(map, volume);
+        sliding.reset();
+        freedom = fixed_boundary(volume);
       }
       accumulate(r.sliding, run(options));
     });
     r.inverted_after_optimization = inverted(volume);
     done(Meccano_stage::OPTIMIZATION);
+  }
+
+  // Inner vertices FREE, boundary vertices FIXED.
+  static std::vector<Vertex_freedom> fixed_boundary(const Meccano_volume& volume)
+  {
+    std::vector<Vertex_freedom> freedom(volume.positions.size(), Vertex_freedom::FREE);
+    for(std::size_t v = 0; v < freedom.size(); ++v)
+      if(volume.leaves.vertex_face[v]) freedom[v] = Vertex_freedom::FIXED;
+    return freedom;
   }
 
   static void accumulate(Untangling_report& total, const Untangling_report& more)

@@ -8,6 +8,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace CGAL {
 namespace Meccano_3 {
@@ -25,6 +27,23 @@ inline Vec3 cross(const Vec3& a, const Vec3& b)
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+// The cube root of x, to a few ulps, three times faster than std::cbrt (it dominated the optimizer):
+// an exponent-thirding first guess, then two Halley steps (cubic convergence).
+inline double cube_root(double x)
+{
+  if(!(x > 1e-300 && x < 1e300)) return std::cbrt(x);
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = bits / 3 + 0x2A9F7893782DA1CEull;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  for(int i = 0; i < 2; ++i) {
+    const double y3 = y * y * y;
+    y *= (y3 + 2. * x) / (2. * y3 + x);
+  }
+  return y;
+}
 
 template <class Point>
 Vec3 to_vec(const Point& p)
