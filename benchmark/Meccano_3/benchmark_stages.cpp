@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -35,7 +36,6 @@ double median(std::vector<double> x)
   return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
 }
 
-std::string base_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
 } // namespace
 
@@ -75,7 +75,7 @@ int main(int argc, char** argv)
     CGAL::Surface_mesh<K::Point_3> surface;
     const M3::Surface_diagnosis diagnosis = M3::diagnose_surface_file(input, surface);
     if(!diagnosis.accepted()) {
-      std::printf("| %s | %s | | | | | | | | | | | |\n", base_name(input).c_str(), M3::error_name(diagnosis.status));
+      std::printf("| %s | %s | | | | | | | | | | | |\n", std::filesystem::path(input).filename().string().c_str(), M3::error_name(diagnosis.status));
       continue;
     }
     std::vector<std::vector<double>> seconds(stages);
@@ -90,7 +90,7 @@ int main(int argc, char** argv)
     }
     auto t = [&](M3::Meccano_stage s) { return median(seconds[static_cast<std::size_t>(s)]); };
     std::printf("| %s | %s | %zu | %zu | %d | %zu/%zu/%zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n",
-                base_name(input).c_str(), M3::error_name(r.status), r.refinement.tetrahedra,
+                std::filesystem::path(input).filename().string().c_str(), M3::error_name(r.status), r.refinement.tetrahedra,
                 r.refinement.boundary_faces, r.levels, r.inverted_after_mapping, r.inverted_after_relocation,
                 r.inverted_after_optimization, r.quality.min_mean_ratio, r.quality.mean_mean_ratio,
                 t(M3::Meccano_stage::PLACEMENT) + t(M3::Meccano_stage::PARTITION) + t(M3::Meccano_stage::FACE_MAPS),

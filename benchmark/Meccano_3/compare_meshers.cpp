@@ -28,6 +28,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -125,7 +126,6 @@ bool meccano(const Surface& surface, double relative_tolerance, Soup& soup)
   return true;
 }
 
-std::string base_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
 } // namespace
 
@@ -172,7 +172,7 @@ int main(int argc, char** argv)
     const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                       CGAL::square(box.zmax() - box.zmin()));
     auto row = [&](const char* system, const std::string& options, const Run& r) {
-      const std::string name = base_name(input);
+      const std::string name = std::filesystem::path(input).filename().string();
       if(!r.ok) std::printf("| %s | %s | `%s` | failed | | | | | | | | | | | | |\n", name.c_str(), system, options.c_str());
       else
         std::printf("| %s | %s | `%s` | %zu | %zu | %zu | %.2f | %.0f | %.3f | %.3f | %zu | %zu | %zu | %.1f | %.1f | %.5f |\n",

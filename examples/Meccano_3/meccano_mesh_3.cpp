@@ -28,6 +28,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -45,7 +46,8 @@ struct Options
   bool quiet = false, check = false, no_sliding = false;
 };
 
-const char* usage =
+// The options' defaults are the library's.
+const std::string usage = std::string() +
   "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]\n"
   "                      [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
@@ -55,13 +57,18 @@ const char* usage =
   "  --vtu OUT.vtu          the mesh for ParaView, with per-cell quality and per-vertex cube point\n"
   "  --parametrization F    the same tetrahedra with every vertex at its point of the unit cube\n"
   "  --tolerance ABS        surface approximation tolerance, in the input's units\n"
-  "  --relative-tolerance R tolerance as a fraction of the bounding-box diagonal\n"
+  "  --relative-tolerance R tolerance as a fraction of the bounding-box diagonal (default " +
+  [] {
+    std::ostringstream text;
+    text << M3::defaults::relative_tolerance;
+    return text.str();
+  }() + ")\n"
   "  --stats OUT.json       figures of every stage\n"
   "  --patches OUT.ply      the surface partitioned into six patches (face property patch = cube face id)\n"
   "  --flattened OUT.off    the partitioned surface with every vertex at its point on the unit cube\n"
-  "  --max-level L          deepest bisection level of the cube mesh (default 150)\n"
-  "  --max-sweeps S         sweeps of each untangling and smoothing run (default 100)\n"
-  "  --repair-rounds R      rounds of bisecting the tetrahedra left inverted (default 1)\n"
+  "  --max-level L          deepest bisection level of the cube mesh (default " + std::to_string(M3::defaults::max_level) + ")\n"
+  "  --max-sweeps S         sweeps of each untangling and smoothing run (default " + std::to_string(M3::defaults::max_sweeps) + ")\n"
+  "  --repair-rounds R      rounds of bisecting the tetrahedra left inverted (default " + std::to_string(M3::defaults::repair_rounds) + ")\n"
   "  --no-sliding           keep the boundary vertices where the face maps put them\n"
   "  --threads N            number of threads (default: all cores)\n"
   "  --quiet                no progress lines\n"

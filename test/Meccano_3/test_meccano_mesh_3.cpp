@@ -47,8 +47,7 @@ std::unique_ptr<Meshed> mesh(const Mesh& surface, double relative_tolerance)
 }
 
 // Everything the method promises about a successful run.
-void expect_valid(const Meshed& m, const Mesh& surface, const std::string& name, double min_quality,
-                  double tolerance_factor = 1.)
+void expect_valid(const Meshed& m, const Mesh& surface, const std::string& name, double min_quality)
 {
   const M3::Meccano_result& r = m.result;
   ASSERT_TRUE(r.success()) << name << ": " << r.message;
@@ -73,7 +72,7 @@ void expect_valid(const Meshed& m, const Mesh& surface, const std::string& name,
   EXPECT_EQ(b.boundary_triangles, m.soup.boundary_triangles.size()) << name;
   // The boundary within the tolerance of the input, both ways.
   const double distance = M3::two_sided_Hausdorff_distance(m.soup.points, m.soup.boundary_triangles, surface, 40000);
-  EXPECT_LE(distance, tolerance_factor * r.tolerance) << name;
+  EXPECT_LE(distance, r.tolerance) << name;
   // The parametrization: in the unit cube, boundary vertices on its boundary with the right face,
   // same tetrahedra, none inverted.
   const M3::Mesh_quality pq = M3::measure_mesh_quality(m.cube.points, m.cube.tetrahedra);
@@ -189,7 +188,6 @@ struct Known_exception
   bool inverted_left;
   double min_quality_floor;
   const char* reason;
-  double tolerance_factor = 1.; // the measured boundary error over the tolerance, where it exceeds it
 };
 
 const std::map<std::string, Known_exception>& known_exceptions()
@@ -200,15 +198,14 @@ const std::map<std::string, Known_exception>& known_exceptions()
   static const char* limbs = "thin limbs and tips: the worst tetrahedra are where a patch is strongly stretched";
   static const std::map<std::string, Known_exception> exceptions = {
     {"corner.off", {true, 0., crease}},           {"corner_poly.off", {true, 0., crease}},
-    {"corner_with_sharp_edge.off", {true, 0., crease}}, {"cross_quad.off", {true, 0., crease}},
+    {"corner_with_sharp_edge.off", {true, 0., crease}}, {"cross.off", {true, 0.13, crease}},
+    {"fandisk-box.off", {true, 0.03, crease}},    {"spool.off", {true, 0., crease}},
     {"oblong.off", {true, 0., thin}},             {"oblong-shuffled.off", {true, 0., thin}},
-    {"spool.off", {true, 0., crease}},            {"u.off", {true, 0., thin}},
-    {"beam.off", {false, 0.01, cad}},             {"horizons-domain.off", {false, 0.02, cad}},
-    {"fandisk-box.off", {true, 0.03, crease}},      {"retinal.off", {false, 0.05, limbs}},
-    {"dragknob.off", {false, 0.10, cad}},         {"hand.off", {false, 0.11, limbs}},
-    {"handle.off", {false, 0.11, limbs}},         {"homer.off", {false, 0.12, limbs}},
-    {"colored_tetra.ply", {false, 0.11, cad}},    {"tetrahedron.off", {false, 0.12, cad}},
-    {"reference_tetrahedron.off", {false, 0.12, cad}}, {"cross.off", {true, 0.13, crease}},
+    {"u.off", {true, 0., thin}},                  {"cross_quad.off", {false, 0.13, cad}},
+    {"beam.off", {false, 0.02, cad}},             {"horizons-domain.off", {false, 0.10, cad}},
+    {"retinal.off", {false, 0.05, limbs}},        {"dragknob.off", {false, 0.11, cad}},
+    {"handle.off", {false, 0.14, limbs}},         {"colored_tetra.ply", {false, 0.13, cad}},
+    {"tetrahedron.off", {false, 0.12, cad}},      {"reference_tetrahedron.off", {false, 0.12, cad}},
     {"part.off", {false, 0.13, cad}},             {"cactus.off", {false, 0.14, limbs}}};
   return exceptions;
 }
@@ -228,7 +225,7 @@ TEST_P(GenusZeroModelMesh, MeshedWithinToleranceAndValid)
     EXPECT_EQ(m->c3t3.triangulation().number_of_vertices(), 0u) << GetParam();
     return;
   }
-  expect_valid(*m, surface, GetParam(), e.min_quality_floor, e.tolerance_factor);
+  expect_valid(*m, surface, GetParam(), e.min_quality_floor);
 }
 
 INSTANTIATE_TEST_SUITE_P(CGALData, GenusZeroModelMesh, testing::ValuesIn(genus_zero_models()),

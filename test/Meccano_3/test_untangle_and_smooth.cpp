@@ -8,8 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
+#include <cmath>
 #include <random>
+#include <set>
 
 namespace {
 
@@ -139,11 +140,12 @@ TEST(UntangleAndSmooth, DeterministicWhateverTheThreads)
   EXPECT_EQ(a, c);
 }
 
-// Vertices of the face z = 0 slide in that plane.
+// Vertices of the face z = 0 slide in that plane; the moves are taken if `accept`.
 struct Plane_sliding
 {
   std::vector<Vec3>& points;
-  std::map<std::uint32_t, Vec3> pending;
+  bool accept = true;
+  std::set<std::uint32_t> committed;
   void tangent(std::uint32_t, Vec3* J) const
   {
     J[0] = {1., 0., 0.};
@@ -156,37 +158,67 @@ struct Plane_sliding
   }
   bool commit(std::uint32_t v)
   {
-    pending[v] = {};
-    return true;
+    if(accept) committed.insert(v);
+    return accept;
   }
 };
 
-TEST(UntangleAndSmooth, SlidingVerticesStayOnTheirSurface)
+// The bottom face's inner vertices shaken in their plane, and made SLIDING.
+std::vector<M3::Vertex_freedom> shake_bottom_face(Grid& g)
 {
-  Grid g(5);
   std::mt19937 random(29);
   std::uniform_real_distribution<double> shake(-0.4, 0.4);
   auto freedom = g.freedom();
   for(std::size_t v = 0; v < g.points.size(); ++v) {
     const auto& p = g.points[v];
-    const bool bottom = p[2] == 0 && p[0] > 0 && p[0] < 5 && p[1] > 0 && p[1] < 5;
+    const bool bottom = p[2] == 0 && p[0] > 0 && p[0] < g.n && p[1] > 0 && p[1] < g.n;
     if(bottom) {
       freedom[v] = M3::Vertex_freedom::SLIDING;
       g.points[v][0] += shake(random);
       g.points[v][1] += shake(random);
     }
   }
-  Plane_sliding sliding{g.points, {}};
+  return freedom;
+}
+
+TEST(UntangleAndSmooth, SlidingVerticesStayOnTheirSurface)
+{
+  Grid g(5);
+  const auto freedom = shake_bottom_face(g);
+  Plane_sliding sliding{g.points};
   const auto r = M3::untangle_and_smooth(g.points, g.tetrahedra, freedom, M3::Untangling_options(), &sliding);
   EXPECT_EQ(r.inverted_after, 0u);
   EXPECT_GT(r.min_quality_after, r.min_quality_before);
-  bool moved = false;
   for(std::size_t v = 0; v < g.points.size(); ++v)
-    if(freedom[v] == M3::Vertex_freedom::SLIDING) {
-      EXPECT_EQ(g.points[v][2], 0.);
-      moved = moved || sliding.pending.count(std::uint32_t(v));
-    }
-  EXPECT_TRUE(moved);
+    if(freedom[v] == M3::Vertex_freedom::SLIDING) EXPECT_EQ(g.points[v][2], 0.);
+  EXPECT_FALSE(sliding.committed.empty());
+}
+
+TEST(UntangleAndSmooth, RefusedCommitsLeaveSlidingVerticesInPlace)
+{
+  Grid g(5);
+  const auto freedom = shake_bottom_face(g);
+  const auto before = g.points;
+  Plane_sliding sliding{g.points, false};
+  M3::untangle_and_smooth(g.points, g.tetrahedra, freedom, M3::Untangling_options(), &sliding);
+  std::size_t inner_moved = 0;
+  for(std::size_t v = 0; v < g.points.size(); ++v) {
+    if(freedom[v] == M3::Vertex_freedom::SLIDING) EXPECT_EQ(g.points[v], before[v]);
+    inner_moved += freedom[v] == M3::Vertex_freedom::FREE && g.points[v] != before[v];
+  }
+  EXPECT_GT(inner_moved, 0u);
+}
+
+TEST(UntangleAndSmooth, CubeRootMatchesTheStandardOne)
+{
+  double worst = 0;
+  for(double x = 1e-200; x < 1e200; x *= 1.37) {
+    const double expected = std::cbrt(x);
+    worst = std::max(worst, std::abs(CGAL::Meccano_3::internal::cube_root(x) - expected) / expected);
+  }
+  EXPECT_LT(worst, 1e-14);
+  EXPECT_EQ(CGAL::Meccano_3::internal::cube_root(0.), 0.);
+  EXPECT_EQ(CGAL::Meccano_3::internal::cube_root(-8.), -2.);
 }
 
 } // namespace

@@ -143,6 +143,35 @@ public:
     return t;
   }
 
+  /// The triangle of the map that contains the cube point of every vertex of `triangles`, a
+  /// triangulation of (part of) the cube's boundary with the cube face of each triangle in `faces`;
+  /// `none` for the points no triangle uses. Each is a short walk from a neighbour's, in the order of
+  /// the triangles. `barycentrics`, if given, receives the coordinates in those triangles.
+  std::vector<Index> locate_vertices(const std::vector<Point>& cube_points,
+                                     const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                     const std::vector<std::uint8_t>& faces,
+                                     std::vector<std::array<double, 3>>* barycentrics = nullptr) const
+  {
+    std::vector<Index> triangle(cube_points.size(), none);
+    if(barycentrics) barycentrics->assign(cube_points.size(), {0., 0., 0.});
+    std::array<Index, 7> last_on_face;
+    last_on_face.fill(none);
+    for(std::size_t t = 0; t < triangles.size(); ++t) {
+      const int f = faces[t];
+      Index hint = last_on_face[f];
+      for(std::uint32_t v : triangles[t])
+        if(triangle[v] != none && patch_[triangle[v]] == f) hint = triangle[v];
+      for(std::uint32_t v : triangles[t]) {
+        if(triangle[v] != none) continue;
+        std::array<double, 3> b;
+        triangle[v] = hint = locate(f, cube_points[v], b, hint);
+        if(barycentrics) (*barycentrics)[v] = b;
+      }
+      last_on_face[f] = hint;
+    }
+    return triangle;
+  }
+
   /// Calls `f(v)` for every vertex v of the map whose cube point lies in the triangle (a, b, c) of face
   /// `face`, searching from `hint`, a triangle of that face near the triangle.
   template <class Function>

@@ -49,7 +49,7 @@ public:
     : map_(map), cube_(cube_points), face_(vertex_face), tetrahedra_(tetrahedra), positions_(positions),
       boundary_triangles_(boundary_triangles), boundary_patches_(boundary_patches), tolerance_(tolerance),
       measure_(measure),
-      triangle_(cube_points.size(), Cube_surface_map<K>::none), pending_(cube_points.size()),
+      pending_(cube_points.size()),
       star_begin_(cube_points.size() + 1, 0), fan_begin_(cube_points.size() + 1, 0)
   {
     for(const auto& t : boundary_triangles)
@@ -71,19 +71,8 @@ public:
     for(std::uint32_t t = 0; t < tetrahedra.size(); ++t)
       for(std::uint32_t v : tetrahedra[t])
         if(face_[v]) star_[fill[v]++] = t;
-    // Every vertex's triangle of the map, each found by a short walk from a neighbour's.
-    std::array<Index, 7> last_on_face;
-    last_on_face.fill(Cube_surface_map<K>::none);
-    for(const auto& t : boundary_triangles)
-      for(std::uint32_t v : t) {
-        if(triangle_[v] != Cube_surface_map<K>::none) continue;
-        const int f = face_[v];
-        Index hint = last_on_face[f];
-        for(std::uint32_t w : t)
-          if(triangle_[w] != Cube_surface_map<K>::none && face_[w] == f) hint = triangle_[w];
-        std::array<double, 3> bary;
-        triangle_[v] = last_on_face[f] = map_.locate(f, cube_[v], bary, hint);
-      }
+    // Every vertex's triangle of the map, a hint for its moves.
+    triangle_ = map_.locate_vertices(cube_, boundary_triangles, boundary_patches);
   }
 
   /// The freedom of each vertex for `untangle_and_smooth()`: inner vertices FREE, vertices inside a

@@ -25,8 +25,8 @@ namespace CGAL {
 namespace Meccano_3 {
 
 /// \ingroup PkgMeccano3Ref
-/// Moves every vertex with `vertex_face[v] != 0` (a cube face id) from its cube point
-/// `cube_points[v]` to its image on the surface. The boundary triangles give the order and the hints
+/// Moves every vertex of the boundary triangles (on the cube faces `boundary_patches`) from its cube
+/// point `cube_points[v]` to its image on the surface. The boundary triangles give the order and the hints
 /// of the point location, so each query is a short walk.
 template <class K>
 void map_boundary_to_surface(const Cube_surface_map<K>& map, const std::vector<std::array<double, 3>>& cube_points,
@@ -34,26 +34,14 @@ void map_boundary_to_surface(const Cube_surface_map<K>& map, const std::vector<s
                              const std::vector<std::uint8_t>& boundary_patches,
                              std::vector<std::array<double, 3>>& positions)
 {
-  using Index = typename Cube_surface_map<K>::Index;
-  std::vector<Index> triangle(cube_points.size(), Cube_surface_map<K>::none);
-  std::array<Index, 7> last_on_face;
-  last_on_face.fill(Cube_surface_map<K>::none);
-  for(std::size_t t = 0; t < boundary_triangles.size(); ++t) {
-    const int f = boundary_patches[t];
-    Index hint = last_on_face[f];
-    for(std::uint32_t v : boundary_triangles[t])
-      if(triangle[v] != Cube_surface_map<K>::none && map.patches()[triangle[v]] == f) hint = triangle[v];
-    for(std::uint32_t v : boundary_triangles[t]) {
-      if(triangle[v] != Cube_surface_map<K>::none) continue;
-      std::array<double, 3> b;
-      const Index at = map.locate(f, cube_points[v], b, hint);
-      const auto& tri = map.triangles()[at];
-      const auto& p = map.surface_points();
-      using namespace internal;
-      positions[v] = b[0] * p[tri[0]] + b[1] * p[tri[1]] + b[2] * p[tri[2]];
-      triangle[v] = hint = at;
-    }
-    last_on_face[f] = hint;
+  using namespace internal;
+  std::vector<std::array<double, 3>> bary;
+  const auto triangle = map.locate_vertices(cube_points, boundary_triangles, boundary_patches, &bary);
+  const auto& p = map.surface_points();
+  for(std::size_t v = 0; v < triangle.size(); ++v) {
+    if(triangle[v] == Cube_surface_map<K>::none) continue;
+    const auto& tri = map.triangles()[triangle[v]];
+    positions[v] = bary[v][0] * p[tri[0]] + bary[v][1] * p[tri[1]] + bary[v][2] * p[tri[2]];
   }
 }
 
