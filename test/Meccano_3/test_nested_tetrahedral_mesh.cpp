@@ -195,4 +195,24 @@ TEST(NestedMesh, BoxMeccano)
   expect_conforming(m);
 }
 
+// The element array grows by realloc (internal::Growing_array): copies and moves must be deep and whole.
+TEST(NestedMesh, CopiesAreIndependentAndEqual)
+{
+  Mesh m;
+  m.refine_uniformly(5);
+  const auto shapes = leaf_shapes(m);
+  Mesh copy(m);
+  Mesh assigned;
+  assigned = m;
+  EXPECT_EQ(leaf_shapes(copy), shapes);
+  EXPECT_EQ(leaf_shapes(assigned), shapes);
+  copy.refine_uniformly(1);
+  EXPECT_EQ(copy.number_of_leaves(), 2 * m.number_of_leaves());
+  EXPECT_EQ(leaf_shapes(m), shapes);
+  expect_conforming(copy);
+  Mesh moved(std::move(assigned));
+  EXPECT_EQ(leaf_shapes(moved), shapes);
+  expect_conforming(moved);
+}
+
 } // namespace

@@ -9,6 +9,8 @@
 #ifndef CGAL_MECCANO_3_NESTED_TETRAHEDRAL_MESH_H
 #define CGAL_MECCANO_3_NESTED_TETRAHEDRAL_MESH_H
 
+#include <CGAL/Meccano_3/internal/Growing_array.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -499,7 +501,7 @@ private:
     --leaves_;
   }
 
-  std::vector<Element> elements_;
+  internal::Growing_array<Element> elements_;
   std::vector<Point> points_;
   std::vector<Index> free_pairs_, free_vertices_;
   std::vector<bool> vertex_free_; // empty until the first coarsening

@@ -18,6 +18,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -105,7 +106,7 @@ public:
     for(;;) {
       ++report.rounds;
       const std::size_t end = mesh_.element_index_end();
-      descend_points();
+      descend_points(new_from);
       const std::size_t marked = evaluate_faces(new_from);
       new_from = end;
       if(marked == 0) {
@@ -143,7 +144,7 @@ private:
     int face;
   };
 
-  int cube_face_of_point(std::size_t i) const
+  int cube_face_of_point(Index i) const
   {
     // The patch of a triangle around the vertex tells the face; any of them on a cube edge.
     return map_.patches()[incident_triangle_[i]];
@@ -174,7 +175,9 @@ private:
     for(Index t = 0; t < tris.size(); ++t)
       for(Index v : tris[t]) incident_triangle_[v] = t;
     points_.resize(map_.cube_points().size());
-    for(std::size_t i = 0; i < points_.size(); ++i) {
+    next_point_.assign(points_.size(), none);
+    first_point_.assign(mesh_.element_index_end(), none);
+    for(Index i = 0; i < points_.size(); ++i) {
       const int f = cube_face_of_point(i);
       const auto p = on_face(f, map_.cube_points()[i]);
       double best = -INFINITY;
@@ -192,43 +195,67 @@ private:
             points_[i] = {e, j};
           }
         }
+      attach(i);
     }
   }
 
-  // Moves every point whose element was bisected down to the leaf whose boundary face contains it,
-  // following the face through the bisections (a face splits in two or goes whole to one child).
-  void descend_points()
+  // Puts point i in the list of its element.
+  void attach(Index i)
   {
-    for(std::size_t i = 0; i < points_.size(); ++i) {
-      Located& at = points_[i];
-      if(mesh_.is_leaf(at.element)) continue;
-      const int f = cube_face_of_point(i);
-      const auto p = on_face(f, map_.cube_points()[i]);
-      while(!mesh_.is_leaf(at.element)) {
-        const auto& el = mesh_.element(at.element);
-        const auto face = face_vertices(at.element, at.face);
-        const Index v0 = el.vertices[0], v1 = el.vertices[1], c0 = el.first_child;
-        const Index m = mesh_.element(c0).vertices[3];
-        const bool has0 = std::find(face.begin(), face.end(), v0) != face.end();
-        const bool has1 = std::find(face.begin(), face.end(), v1) != face.end();
-        std::array<Index, 3> child_face = face;
-        Index child;
-        if(has0 && has1) {
-          Index x = face[0];
-          for(Index v : face)
-            if(v != v0 && v != v1) x = v;
-          const auto pm = on_face(f, mesh_.point(m)), px = on_face(f, mesh_.point(x)), p0 = on_face(f, mesh_.point(v0));
-          const bool side0 = orient2(pm, px, p) * orient2(pm, px, p0) >= 0;
-          child = side0 ? c0 : c0 + 1;
-          child_face = {side0 ? v0 : v1, m, x};
-        } else {
-          child = has1 ? c0 + 1 : c0;
-        }
-        const auto& cv = mesh_.element(child).vertices;
-        int j = 0;
-        while(std::find(child_face.begin(), child_face.end(), cv[j]) != child_face.end()) ++j;
-        at = {child, j};
+    next_point_[i] = first_point_[points_[i].element];
+    first_point_[points_[i].element] = i;
+  }
+
+  // Moves the points of every element bisected since element `new_from` was created (the parents of
+  // the newer elements) down to the leaf whose boundary face contains them, following the face
+  // through the bisections (a face splits in two or goes whole to one child).
+  void descend_points(std::size_t new_from)
+  {
+    first_point_.resize(mesh_.element_index_end(), none);
+    for(Index e = static_cast<Index>(new_from); e < mesh_.element_index_end(); ++e) {
+      const Index parent = mesh_.element(e).parent;
+      if(parent == none) continue;
+      Index i = first_point_[parent];
+      first_point_[parent] = none;
+      while(i != none) {
+        const Index next = next_point_[i];
+        descend_point(i);
+        attach(i);
+        i = next;
       }
+    }
+  }
+
+  // Takes point i down to the leaf whose boundary face contains it.
+  void descend_point(Index i)
+  {
+    Located& at = points_[i];
+    const int f = cube_face_of_point(i);
+    const auto p = on_face(f, map_.cube_points()[i]);
+    while(!mesh_.is_leaf(at.element)) {
+      const auto& el = mesh_.element(at.element);
+      const auto face = face_vertices(at.element, at.face);
+      const Index v0 = el.vertices[0], v1 = el.vertices[1], c0 = el.first_child;
+      const Index m = mesh_.element(c0).vertices[3];
+      const bool has0 = std::find(face.begin(), face.end(), v0) != face.end();
+      const bool has1 = std::find(face.begin(), face.end(), v1) != face.end();
+      std::array<Index, 3> child_face = face;
+      Index child;
+      if(has0 && has1) {
+        Index x = face[0];
+        for(Index v : face)
+          if(v != v0 && v != v1) x = v;
+        const auto pm = on_face(f, mesh_.point(m)), px = on_face(f, mesh_.point(x)), p0 = on_face(f, mesh_.point(v0));
+        const bool side0 = orient2(pm, px, p) * orient2(pm, px, p0) >= 0;
+        child = side0 ? c0 : c0 + 1;
+        child_face = {side0 ? v0 : v1, m, x};
+      } else {
+        child = has1 ? c0 + 1 : c0;
+      }
+      const auto& cv = mesh_.element(child).vertices;
+      int j = 0;
+      while(std::find(child_face.begin(), child_face.end(), cv[j]) != child_face.end()) ++j;
+      at = {child, j};
     }
   }
 
@@ -251,7 +278,10 @@ private:
   // phi at the vertices of a face, computed once per vertex (from a known neighbour as hint).
   void vertex_images(const std::array<Index, 3>& v, int f, const Image* out[3])
   {
-    if(images_.size() < mesh_.vertex_index_end()) images_.resize(mesh_.vertex_index_end());
+    if(images_.size() < mesh_.vertex_index_end()) {
+      images_.resize(mesh_.vertex_index_end());
+      edges_to_older_.resize(mesh_.vertex_index_end());
+    }
     Index hint = Cube_surface_map<K>::none;
     for(Index x : v)
       if(images_[x].triangle != Cube_surface_map<K>::none) hint = images_[x].triangle;
@@ -269,7 +299,7 @@ private:
   // [first, last) whose cube points lie in it and where its edges cross the surface's edges; as soon
   // as it exceeds `stop_above`, a lower bound above it (the face is bisected anyway): the points
   // first, the crossings (which cost a walk) last.
-  double face_error(Index e, int j, int f, const std::size_t* first, const std::size_t* last, double stop_above)
+  double face_error(Index e, int j, int f, const Index* first, const Index* last, double stop_above)
   {
     using namespace internal;
     const auto v = face_vertices(e, j);
@@ -283,13 +313,13 @@ private:
     double error = 0;
     // The surface's vertices inside F.
     if(geometric) {
-      for(const std::size_t* it = first; it != last; ++it)
+      for(const Index* it = first; it != last; ++it)
         error = std::max(error, distance_to_triangle(map_.surface_points()[*it], q[0], q[1], q[2]));
     } else {
       const std::array<double, 2> a = on_face(f, mesh_.point(v[0])), b = on_face(f, mesh_.point(v[1])),
                                   c = on_face(f, mesh_.point(v[2]));
       const double area = orient2(a, b, c);
-      for(const std::size_t* it = first; it != last; ++it) {
+      for(const Index* it = first; it != last; ++it) {
         const auto p = on_face(f, map_.cube_points()[*it]);
         const double l0 = orient2(p, b, c) / area, l1 = orient2(a, p, c) / area, l2 = 1. - l0 - l1;
         error = std::max(error, norm(map_.surface_points()[*it] - (l0 * q[0] + l1 * q[1] + l2 * q[2])));
@@ -297,15 +327,34 @@ private:
     }
     // The crossings of F's edges with the surface's edges. PARAMETRIC: phi - L_F is largest along the
     // edges there, so that with the vertices inside this is the maximum over F of the piecewise
-    // linear |phi - L_F|. GEOMETRIC: where phi bends along F's edges, the points where the surface is
+    // linear |phi - L_F|; along an edge it depends on the edge alone, and is kept for the other face
+    // of the edge (by the edge's newer vertex, which the edge's bisection made). GEOMETRIC: where phi bends along F's edges, the points where the surface is
     // farthest from the plane of phi(F).
     for(int k = 0; k < 3 && error <= stop_above; ++k) {
-      if(geometric && !(length > 0)) break;
-      map_.for_each_crossing(f, mesh_.point(v[k]), mesh_.point(v[(k + 1) % 3]), image_of[k]->triangle,
-                             [&](const Vec3& p, double s) {
-                               error = std::max(error, geometric ? std::abs(dot(p - q[k], normal))
-                                                                 : norm(p - ((1. - s) * q[k] + s * q[(k + 1) % 3])));
-                             });
+      const Index a = v[k], b = v[(k + 1) % 3];
+      if(geometric) {
+        if(!(length > 0)) break;
+        map_.for_each_crossing(f, mesh_.point(a), mesh_.point(b), image_of[k]->triangle,
+                               [&](const Vec3& p, double) { error = std::max(error, std::abs(dot(p - q[k], normal))); });
+        continue;
+      }
+      Edges_to_older& kept = edges_to_older_[std::max(a, b)];
+      const Index older = std::min(a, b);
+      int slot = 0;
+      while(slot < 4 && kept.end[slot] != older && kept.end[slot] != none) ++slot;
+      if(slot < 4 && kept.end[slot] == older) {
+        error = std::max(error, kept.error[slot]);
+        continue;
+      }
+      double largest = 0;
+      map_.for_each_crossing(f, mesh_.point(a), mesh_.point(b), image_of[k]->triangle, [&](const Vec3& p, double s) {
+        largest = std::max(largest, norm(p - ((1. - s) * q[k] + s * q[(k + 1) % 3])));
+      });
+      if(slot < 4) {
+        kept.end[slot] = older;
+        kept.error[slot] = largest;
+      }
+      error = std::max(error, largest);
     }
     return error;
   }
@@ -314,28 +363,20 @@ private:
   // unchanged) and lists in marked_ those with a face out of tolerance. Returns the count.
   std::size_t evaluate_faces(std::size_t new_from)
   {
-    // Group the points of the new faces by face: counting sort on (element - new_from, face).
-    const std::size_t range = 4 * (mesh_.element_index_end() - new_from);
-    bucket_.assign(range + 1, 0);
-    for(const Located& at : points_)
-      if(at.element >= new_from) ++bucket_[4 * (at.element - new_from) + at.face + 1];
-    for(std::size_t k = 1; k <= range; ++k) bucket_[k] += bucket_[k - 1];
-    order_.resize(bucket_[range]);
-    std::vector<std::size_t> fill(bucket_.begin(), bucket_.end() - 1);
-    for(std::size_t i = 0; i < points_.size(); ++i)
-      if(points_[i].element >= new_from) order_[fill[4 * (points_[i].element - new_from) + points_[i].face]++] = i;
     if(error_.size() < mesh_.element_index_end()) error_.resize(mesh_.element_index_end(), 0.f);
     marked_.clear();
+
     for(Index e = static_cast<Index>(new_from); e < mesh_.element_index_end(); ++e) {
       if(!mesh_.is_leaf(e)) continue;
+      for(auto& points : face_points_) points.clear();
+      for(Index i = first_point_[e]; i != none; i = next_point_[i]) face_points_[points_[i].face].push_back(i);
       double error = 0;
       // A tetrahedron at the deepest level is not bisected: its error is measured in full, for the report.
       const double stop_above = mesh_.element(e).level < options_.max_level ? options_.tolerance : INFINITY;
       for(int j = 0; j < 4 && error <= stop_above; ++j) {
         const int f = mesh_.boundary_face_id(e, j);
-        const std::size_t key = 4 * (e - new_from) + j;
-        if(f != 0)
-          error = std::max(error, face_error(e, j, f, order_.data() + bucket_[key], order_.data() + bucket_[key + 1], stop_above));
+        const auto& points = face_points_[j];
+        if(f != 0) error = std::max(error, face_error(e, j, f, points.data(), points.data() + points.size(), stop_above));
       }
       error_[e] = static_cast<float>(error);
       if(error > options_.tolerance && mesh_.element(e).level < options_.max_level) marked_.push_back(e);
@@ -380,13 +421,14 @@ private:
     return boundary >= 2;
   }
 
+  // Only new leaves can be new wedges: the scan starts where the last one ended.
   void split_wedges()
   {
     for(;;) {
       marked_.clear();
-      mesh_.for_each_leaf([&](Index e) {
-        if(is_wedge(e)) marked_.push_back(e);
-      });
+      for(Index e = wedges_checked_; e < mesh_.element_index_end(); ++e)
+        if(mesh_.is_leaf(e) && is_wedge(e)) marked_.push_back(e);
+      wedges_checked_ = static_cast<Index>(mesh_.element_index_end());
       if(marked_.empty()) return;
       mesh_.refine(marked_);
     }
@@ -414,13 +456,17 @@ private:
   void measure(Surface_refinement_report& report)
   {
     std::vector<char> boundary_vertex(mesh_.vertex_index_end(), 0);
+    // The leaves' levels, for the jumps to the neighbours of smaller index (visited before, and read
+    // from this small array rather than from their elements, scattered over the whole mesh).
+    std::vector<std::uint8_t> level(mesh_.element_index_end());
     mesh_.for_each_leaf([&](Index e) {
       const auto& el = mesh_.element(e);
+      level[e] = el.level;
       report.max_level = std::max<int>(report.max_level, el.level);
       for(Index n : el.neighbors)
-        if(n != none) report.max_level_jump = std::max(report.max_level_jump, std::abs(int(mesh_.element(n).level) - int(el.level)));
+        if(n < e) report.max_level_jump = std::max(report.max_level_jump, std::abs(int(level[n]) - int(el.level)));
       for(int j = 0; j < 4; ++j) {
-        if(mesh_.boundary_face_id(e, j) == 0) continue;
+        if(el.neighbors[j] != none || mesh_.boundary_face_id_of_element(e, j) == 0) continue;
         ++report.boundary_faces;
         for(Index v : face_vertices(e, j)) boundary_vertex[v] = 1;
         report.max_error = std::max(report.max_error, double(error_[e]));
@@ -436,10 +482,22 @@ private:
   const Surface_refinement_options& options_;
   std::vector<Index> incident_triangle_;
   std::vector<Located> points_;
+  // The points of each element, as lists: the first per element and the next per point.
+  std::vector<Index> first_point_, next_point_;
+  std::array<std::vector<Index>, 4> face_points_; // of the element being measured, per local face
   std::vector<Image> images_; // per vertex of the nested mesh, once computed
-  std::vector<std::size_t> bucket_, order_;
+  // PARAMETRIC: the largest error along the measured boundary edges, per vertex for the edges to
+  // vertices of smaller index. A vertex is newer than its neighbours in a mesh without free slots,
+  // and then at most four boundary edges were made with it; beyond four, edges are not kept.
+  struct Edges_to_older
+  {
+    std::array<Index, 4> end = {none, none, none, none};
+    std::array<double, 4> error;
+  };
+  std::vector<Edges_to_older> edges_to_older_;
   std::vector<float> error_; // per element, its largest boundary face error when it was a new leaf
   std::vector<Index> marked_;
+  Index wedges_checked_ = 0; // the elements below are not wedges, or not leaves
 };
 
 } // namespace internal
