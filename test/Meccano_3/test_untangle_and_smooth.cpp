@@ -126,6 +126,35 @@ TEST(UntangleAndSmooth, HighPowerRaisesTheMinimum)
   EXPECT_GE(r6.min_quality_after, r1.min_quality_after);
 }
 
+// A smooth, valid distortion of the whole grid is what Gauss-Seidel smoothing undoes slowly; over-
+// relaxed sweeps get further in the same number of sweeps, and leave the mesh valid.
+TEST(UntangleAndSmooth, OverRelaxationConvergesFasterFromAWholeDistortion)
+{
+  Grid g(8);
+  const double pi = 3.14159265358979323846;
+  for(std::size_t v = 0; v < g.points.size(); ++v)
+    if(!g.boundary[v]) {
+      Vec3& p = g.points[v];
+      const double bump = std::sin(pi * p[0] / 8.) * std::sin(pi * p[1] / 8.) * std::sin(pi * p[2] / 8.);
+      p[0] += 2.2 * bump;
+      p[1] += 1.4 * bump;
+    }
+  const auto before = quality(g.points, g.tetrahedra);
+  ASSERT_EQ(before.inverted + before.degenerate, 0u);
+  auto plain = g.points, relaxed = g.points;
+  M3::Untangling_options options;
+  options.max_sweeps = options.full_sweeps = 4;
+  options.over_relaxation = 1.;
+  const auto r1 = M3::untangle_and_smooth(plain, g.tetrahedra, g.freedom(), options);
+  options.over_relaxation = 1.5;
+  const auto r15 = M3::untangle_and_smooth(relaxed, g.tetrahedra, g.freedom(), options);
+  EXPECT_EQ(r1.inverted_after, 0u);
+  EXPECT_EQ(r15.inverted_after, 0u);
+  EXPECT_GT(r1.mean_quality_after, before.mean_mean_ratio);
+  EXPECT_GT(r15.mean_quality_after, r1.mean_quality_after + 0.005)
+    << "before " << before.mean_mean_ratio << ", plain " << r1.mean_quality_after;
+}
+
 TEST(UntangleAndSmooth, DeterministicWhateverTheThreads)
 {
   Grid g(16); // colour classes large enough to run in parallel

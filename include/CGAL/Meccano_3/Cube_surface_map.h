@@ -179,12 +179,31 @@ public:
   {
     using namespace internal;
     const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
-    const double x0 = std::min({a[a1], b[a1], c[a1]}), x1 = std::max({a[a1], b[a1], c[a1]});
-    const double y0 = std::min({a[a2], b[a2], c[a2]}), y1 = std::max({a[a2], b[a2], c[a2]});
     auto orient = [&](const Point& p, const Point& q, const Point& r) {
       return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
     };
     const double area = orient(a, b, c);
+    Point low, high;
+    for(int i = 0; i < 3; ++i) {
+      low[i] = std::min({a[i], b[i], c[i]});
+      high[i] = std::max({a[i], b[i], c[i]});
+    }
+    for_each_vertex_in_box(face, low, high, (1. / 3.) * (a + b + c), hint, [&](Index v) {
+      const Point& p = cube_[v];
+      if(area * orient(p, b, c) >= 0 && area * orient(a, p, c) >= 0 && area * orient(a, b, p) >= 0) f(v);
+    });
+  }
+
+  /// Calls `f(v)` for the vertices v of the map's triangles of face `face` that overlap the box
+  /// [low, high] (in the face's two coordinates), among them every vertex whose cube point lies in
+  /// the box, searching from the point `start` of the box (located from `hint`). The box must be
+  /// connected to `start` through the face: a triangle or a fan of them containing it.
+  template <class Function>
+  void for_each_vertex_in_box(int face, const Point& low, const Point& high, const Point& start, Index hint,
+                              Function f) const
+  {
+    using namespace internal;
+    const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
     auto overlaps = [&](Index t) {
       double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
       for(Index v : triangles_[t]) {
@@ -193,7 +212,7 @@ public:
         v0 = std::min(v0, cube_[v][a2]);
         v1 = std::max(v1, cube_[v][a2]);
       }
-      return u1 >= x0 && u0 <= x1 && v1 >= y0 && v0 <= y1;
+      return u1 >= low[a1] && u0 <= high[a1] && v1 >= low[a2] && v0 <= high[a2];
     };
     // Visit stamps, per thread, so that a search costs what it visits.
     thread_local std::vector<Index> stack, triangle_stamp, vertex_stamp;
@@ -206,7 +225,7 @@ public:
     ++stamp;
     stack.clear();
     std::array<double, 3> bary;
-    stack.push_back(locate(face, (1. / 3.) * (a + b + c), bary, hint));
+    stack.push_back(locate(face, start, bary, hint));
     triangle_stamp[stack.back()] = stamp;
     while(!stack.empty()) {
       const Index t = stack.back();
@@ -214,8 +233,7 @@ public:
       for(Index v : triangles_[t]) {
         if(vertex_stamp[v] == stamp) continue;
         vertex_stamp[v] = stamp;
-        const Point& p = cube_[v];
-        if(area * orient(p, b, c) >= 0 && area * orient(a, p, c) >= 0 && area * orient(a, b, p) >= 0) f(v);
+        f(v);
       }
       for(int i = 0; i < 3; ++i) {
         const Index n = neighbor_[3 * t + i];

@@ -168,50 +168,100 @@ private:
     std::array<Index, 7> face_hint;
     face_hint.fill(Cube_surface_map<K>::none);
     face_hint[map_.patches()[hint]] = hint;
+    const bool parametric = measure_ == Surface_error::PARAMETRIC;
+    thread_local std::vector<Fan_triangle> fan;
+    fan.clear();
     for(std::size_t k = fan_begin_[v]; k < fan_begin_[v + 1]; ++k) {
       const auto& t = boundary_triangles_[fan_[k]];
-      const int f = boundary_patches_[fan_[k]];
-      Point cp[3], xp[3];
+      Fan_triangle& ft = fan.emplace_back();
+      ft.face = boundary_patches_[fan_[k]];
       for(int i = 0; i < 3; ++i) {
-        cp[i] = t[i] == v ? c : cube_[t[i]];
-        xp[i] = t[i] == v ? x : positions_[t[i]];
-        if(face_hint[f] == Cube_surface_map<K>::none && triangle_[t[i]] != Cube_surface_map<K>::none &&
-           map_.patches()[triangle_[t[i]]] == f)
-          face_hint[f] = triangle_[t[i]];
+        ft.vertex[i] = t[i];
+        ft.cube[i] = t[i] == v ? c : cube_[t[i]];
+        ft.position[i] = t[i] == v ? x : positions_[t[i]];
+        if(face_hint[ft.face] == Cube_surface_map<K>::none && triangle_[t[i]] != Cube_surface_map<K>::none &&
+           map_.patches()[triangle_[t[i]]] == ft.face)
+          face_hint[ft.face] = triangle_[t[i]];
       }
-      Vec3 normal = cross(xp[1] - xp[0], xp[2] - xp[0]);
-      const double length = norm(normal);
+      ft.normal = cross(ft.position[1] - ft.position[0], ft.position[2] - ft.position[0]);
+      const double length = norm(ft.normal);
       if(!(length > 0)) return false;
-      normal = (1. / length) * normal;
-      const bool parametric = measure_ == Surface_error::PARAMETRIC;
-      // The error at a cube point given by its barycentric coordinates b in the triangle.
-      auto error = [&](const Point& surface_point, const std::array<double, 3>& b) {
-        const Point linear = b[0] * xp[0] + b[1] * xp[1] + b[2] * xp[2];
-        return parametric ? norm(surface_point - linear) : std::abs(dot(surface_point - linear, normal));
-      };
-      // The surface vertices it covers and the crossings of its three edges (the edge opposite v keeps
-      // its crossings, but the triangle moves): where the piecewise linear error is largest.
-      const int a1 = (face_axis(f) + 1) % 3, a2 = (face_axis(f) + 2) % 3;
-      auto orient = [&](const Point& p, const Point& q, const Point& r) {
-        return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
-      };
-      const double area = orient(cp[0], cp[1], cp[2]);
-      bool close = true;
-      map_.for_each_vertex_in(f, cp[0], cp[1], cp[2], face_hint[f], [&](Index w) {
-        const Point& x = map_.cube_points()[w];
-        const double b1 = orient(cp[0], x, cp[2]) / area, b2 = orient(cp[0], cp[1], x) / area;
-        close = close && error(map_.surface_points()[w], {1. - b1 - b2, b1, b2}) <= tolerance_;
-      });
-      for(int j = 0; j < 3 && close; ++j)
-        map_.for_each_crossing(f, cp[j], cp[(j + 1) % 3], face_hint[f], [&](const Point& p, double s) {
+      ft.normal = (1. / length) * ft.normal;
+      ft.area = orient(ft.face, ft.cube[0], ft.cube[1], ft.cube[2]);
+    }
+    // The error at a cube point given by its barycentric coordinates b in a triangle of the fan.
+    auto close = [&](const Fan_triangle& ft, const Point& surface_point, const std::array<double, 3>& b) {
+      const Point linear = b[0] * ft.position[0] + b[1] * ft.position[1] + b[2] * ft.position[2];
+      return (parametric ? norm(surface_point - linear) : std::abs(dot(surface_point - linear, ft.normal))) <= tolerance_;
+    };
+    // The error is largest at the surface vertices the fan covers and where its edges cross the
+    // surface's edges. PARAMETRIC: the error along an edge depends on the edge alone, so the edges
+    // opposite v keep their errors and each edge from v is measured once (it has two triangles).
+    // GEOMETRIC: the triangles' planes move, all their edges are measured.
+    thread_local std::vector<std::uint32_t> measured; // the other ends of the edges from v measured
+    measured.clear();
+    for(const Fan_triangle& ft : fan)
+      for(int j = 0; j < 3; ++j) {
+        if(parametric) {
+          const std::uint32_t from = ft.vertex[j], to = ft.vertex[(j + 1) % 3];
+          if(from != v && to != v) continue;
+          const std::uint32_t other = from == v ? to : from;
+          if(std::find(measured.begin(), measured.end(), other) != measured.end()) continue;
+          measured.push_back(other);
+        }
+        bool ok = true;
+        map_.for_each_crossing(ft.face, ft.cube[j], ft.cube[(j + 1) % 3], face_hint[ft.face], [&](const Point& p, double s) {
           std::array<double, 3> b{0., 0., 0.};
           b[j] = 1. - s;
           b[(j + 1) % 3] = s;
-          close = close && error(p, b) <= tolerance_;
+          ok = ok && close(ft, p, b);
         });
-      if(!close) return false;
+        if(!ok) return false;
+      }
+    // The covered surface vertices: one search per cube face over the box of the fan's triangles there.
+    for(int f = 1; f <= 6; ++f) {
+      Point low{INFINITY, INFINITY, INFINITY}, high{-INFINITY, -INFINITY, -INFINITY};
+      bool on_face = false;
+      for(const Fan_triangle& ft : fan) {
+        if(ft.face != f) continue;
+        on_face = true;
+        for(const Point& p : ft.cube)
+          for(int i = 0; i < 3; ++i) {
+            low[i] = std::min(low[i], p[i]);
+            high[i] = std::max(high[i], p[i]);
+          }
+      }
+      if(!on_face) continue;
+      bool ok = true;
+      map_.for_each_vertex_in_box(f, low, high, c, face_hint[f], [&](Index w) {
+        const Point& p = map_.cube_points()[w];
+        for(const Fan_triangle& ft : fan) {
+          if(!ok) return;
+          if(ft.face != f) continue;
+          const double b0 = orient(f, p, ft.cube[1], ft.cube[2]) / ft.area, b1 = orient(f, ft.cube[0], p, ft.cube[2]) / ft.area;
+          const double b2 = 1. - b0 - b1;
+          if(b0 >= 0 && b1 >= 0 && b2 >= 0) ok = close(ft, map_.surface_points()[w], {b0, b1, b2});
+        }
+      });
+      if(!ok) return false;
     }
     return true;
+  }
+
+  // A boundary triangle around the vertex being moved, with the vertex at its new place.
+  struct Fan_triangle
+  {
+    int face;
+    std::array<std::uint32_t, 3> vertex;
+    Point cube[3], position[3];
+    internal::Vec3 normal;
+    double area; // twice the signed area in the face's coordinates
+  };
+
+  static double orient(int f, const Point& p, const Point& q, const Point& r)
+  {
+    const int a1 = (internal::face_axis(f) + 1) % 3, a2 = (internal::face_axis(f) + 2) % 3;
+    return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
   }
 
   static int on_sides(const Point& c)

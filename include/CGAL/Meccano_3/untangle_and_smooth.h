@@ -44,6 +44,13 @@ struct Untangling_options
   /// The first sweeps move every movable vertex; the later ones only the vertices of tetrahedra
   /// that are inverted or of quality below `active_quality`, where the work is.
   int full_sweeps = 3;
+  /// In the full sweeps but the last, a free vertex with a valid star goes this many times its step
+  /// from where it was (successive over-relaxation) when its star's objective stays below the
+  /// starting one: smoothing a valid mesh from a whole distortion then converges in fewer sweeps (the
+  /// last full sweep relaxes what was overshot). 1: off. `meccano_mesh_3()` leaves it off: on the
+  /// armadillo 1.5 with a fourth full sweep raises the mean quality by 0.009, but on some hard
+  /// models (tripod, beam) that other path ends in tangles that the later sweeps keep.
+  double over_relaxation = 1.;
   double active_quality = 0.3;
   int newton_steps = 4;         ///< Newton iterations per vertex and sweep
   double power = 1.;            ///< p of the objective sum (eta)^p; larger weighs the worst tetrahedra more
@@ -304,6 +311,7 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   report.colours = int(classes.size());
 
   const double p = options.power;
+  double omega = 1.; // the over-relaxation of the current sweep
   auto optimize_vertex = [&](std::uint32_t v) {
     const std::size_t b = star_begin[v], e = star_begin[v + 1];
     if(b == e) return;
@@ -333,10 +341,13 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
       return sum;
     };
     const bool slides = freedom[v] == Vertex_freedom::SLIDING;
+    const Vec3 start = points[v];
+    double start_value = 0;
     for(int step = 0; step < options.newton_steps; ++step) {
       Vec3 g;
       double H[3][3];
       const double value = objective(points[v], &g, H);
+      if(step == 0) start_value = value;
       Vec3 direction;
       Vec3 J[2];
       int dimension = 3;
@@ -355,10 +366,10 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
           }
         }
         if(dimension == 1) Hl[1][1] = 1.;
-        if(!newton_direction(Hl, gl, dimension, direction)) return;
+        if(!newton_direction(Hl, gl, dimension, direction)) break;
         if(dimension == 1) direction[1] = 0.;
       } else if(!newton_direction(H, g, 3, direction)) {
-        return;
+        break;
       }
       // Backtracking line search on the objective.
       double alpha = 1.;
@@ -379,7 +390,13 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
         }
       }
       // Converged: no descent, or a step below a thousandth of the star's size.
-      if(!moved || dot(step_taken, step_taken) < 1e-6 * std::cbrt(square_size)) return;
+      if(!moved || dot(step_taken, step_taken) < 1e-6 * std::cbrt(square_size)) break;
+    }
+    // Only where the star is valid (delta = 0: an inverted tetrahedron makes the objective
+    // infinite), so that over-relaxation never works against the untangling.
+    if(omega != 1. && !slides && delta == 0. && points[v] != start) {
+      const Vec3 x = start + omega * (points[v] - start);
+      if(objective(x, nullptr, nullptr) < start_value) points[v] = x;
     }
   };
 
@@ -396,6 +413,7 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
         if(quality[t] < options.active_quality)
           for(std::uint32_t v : tetrahedra[t]) active[v] = 1;
     }
+    omega = report.sweeps + 1 < options.full_sweeps ? options.over_relaxation : 1.;
     ++report.sweeps;
     visited.clear();
     for(const auto& vertices : classes) {
