@@ -134,6 +134,20 @@ TEST(RefineToSurface, ParametricMeasureRefinesMore)
   EXPECT_GE(p.boundary_faces, g.boundary_faces);
 }
 
+TEST(RefineToSurface, RefusesACoarsenedMesh)
+{
+  const auto s = mapped(accepted(star_blob(4)));
+  M3::Surface_refinement_options options;
+  options.tolerance = 0.01 * s->diagonal;
+  Nested_mesh mesh;
+  mesh.refine_uniformly(4);
+  mesh.for_each_leaf([&](Index e) { mesh.set_mark(e, -1); });
+  ASSERT_GT(mesh.coarsen_marked(), 0u);
+  const auto report = M3::refine_to_surface(mesh, s->map, options);
+  EXPECT_EQ(report.status, M3::Error_code::INVALID_PARAMETER);
+  EXPECT_NE(report.message.find("coarsened"), std::string::npos) << report.message;
+}
+
 TEST(RefineToSurface, Limits)
 {
   const auto s = mapped(accepted(star_blob(4)));

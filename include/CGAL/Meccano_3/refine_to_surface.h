@@ -509,16 +509,25 @@ private:
 /// cube point lies in F and where F's edges cross the surface's edges, so that faces with no vertex
 /// inside are judged too.
 /// Marking and bisection alternate, level after level; then the interior size and grading limits apply.
+/// `mesh` must never have been coarsened (INVALID_PARAMETER otherwise).
 template <class K>
 Surface_refinement_report refine_to_surface(Nested_tetrahedral_mesh& mesh, const Cube_surface_map<K>& map,
                                             const Surface_refinement_options& options)
 {
+  Surface_refinement_report report;
+  report.status = Error_code::INVALID_PARAMETER;
   if(!(options.tolerance > 0)) {
-    Surface_refinement_report report;
-    report.status = Error_code::INVALID_PARAMETER;
     report.message = "the tolerance must be positive";
     return report;
   }
+  // The refiner tells the new elements and vertices of a round by their indices, which a coarsened
+  // mesh would reuse.
+  for(std::size_t e = 0; e < mesh.element_index_end(); ++e)
+    if(mesh.is_free(static_cast<Nested_tetrahedral_mesh::Index>(e))) {
+      report.message = "the mesh has been coarsened (element " + std::to_string(e) +
+                       " is a free slot): refine a mesh that has only been refined";
+      return report;
+    }
   return internal::Surface_refiner<K>(mesh, map, options).run();
 }
 
