@@ -169,8 +169,7 @@ int main(int argc, char** argv)
       continue;
     }
     const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
-    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                      CGAL::square(box.zmax() - box.zmin()));
+    const double diagonal = M3::internal::box_diagonal(box);
     auto row = [&](const char* system, const std::string& options, const Run& r) {
       const std::string name = std::filesystem::path(input).filename().string();
       if(!r.ok) std::printf("| %s | %s | `%s` | failed | | | | | | | | | | | | |\n", name.c_str(), system, options.c_str());

@@ -70,14 +70,6 @@ Vec3 mean_value_interpolation(const Vec3& x, const std::vector<Vec3>& cage,
   return (1. / weights) * sum;
 }
 
-std::size_t inverted(const std::vector<Vec3>& p, const std::vector<std::array<std::uint32_t, 4>>& tetrahedra)
-{
-  using namespace M3::internal;
-  std::size_t n = 0;
-  for(const auto& t : tetrahedra) n += !(dot(p[t[1]] - p[t[0]], cross(p[t[2]] - p[t[0]], p[t[3]] - p[t[0]])) > 0);
-  return n;
-}
-
 template <class Function>
 double seconds(Function f)
 {
@@ -112,13 +104,7 @@ int main(int argc, char** argv)
     }
     std::vector<Vec3> points;
     std::vector<std::array<std::uint32_t, 3>> triangles;
-    for(auto v : vertices(surface)) points.push_back(M3::internal::to_vec(surface.point(v)));
-    for(auto f : faces(surface)) {
-      std::array<std::uint32_t, 3> t;
-      int k = 0;
-      for(auto v : vertices_around_face(halfedge(f, surface), surface)) t[k++] = static_cast<std::uint32_t>(v);
-      triangles.push_back(t);
-    }
+    M3::internal::triangle_soup(surface, points, triangles);
     M3::Partition_options partition_options;
     partition_options.axes = M3::place_meccano<K>(surface).axes;
     M3::Surface_partition partition;
@@ -130,9 +116,7 @@ int main(int argc, char** argv)
     }
     const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
     M3::Surface_refinement_options refinement;
-    refinement.tolerance = relative_tolerance * std::sqrt(CGAL::square(box.xmax() - box.xmin()) +
-                                                          CGAL::square(box.ymax() - box.ymin()) +
-                                                          CGAL::square(box.zmax() - box.zmin()));
+    refinement.tolerance = relative_tolerance * M3::internal::box_diagonal(box);
     M3::Nested_tetrahedral_mesh nested;
     M3::refine_to_surface(nested, map, refinement);
     const auto leaves = nested.leaf_mesh();
@@ -153,8 +137,9 @@ int main(int argc, char** argv)
     });
     std::printf("| %s | %zu | %zu | %zu | %zu | %zu | %.3f | %zu | %.2f |\n",
                 std::filesystem::path(input).filename().string().c_str(), leaves.tetrahedra.size(), inner,
-                leaves.boundary_triangles.size(), inverted(mapped, leaves.tetrahedra), inverted(harmonic, leaves.tetrahedra),
-                harmonic_seconds, inverted(mean_value, leaves.tetrahedra), mean_value_seconds);
+                leaves.boundary_triangles.size(), M3::internal::count_inverted(mapped, leaves.tetrahedra),
+                M3::internal::count_inverted(harmonic, leaves.tetrahedra), harmonic_seconds,
+                M3::internal::count_inverted(mean_value, leaves.tetrahedra), mean_value_seconds);
   }
   return 0;
 }

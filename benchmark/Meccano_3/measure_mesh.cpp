@@ -56,8 +56,7 @@ int main(int argc, char** argv)
     const auto boundary = M3::boundary_faces(soup.tetrahedra);
     const double distance = M3::two_sided_Hausdorff_distance(soup.points, boundary, surface);
     const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
-    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                      CGAL::square(box.zmax() - box.zmin()));
+    const double diagonal = M3::internal::box_diagonal(box);
     json.value("hausdorff_distance", distance).value("hausdorff_relative", distance / diagonal);
   }
   json.end_object();

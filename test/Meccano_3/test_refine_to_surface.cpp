@@ -38,8 +38,7 @@ std::unique_ptr<Mapped> mapped(const Mesh& m)
   EXPECT_EQ(M3::partition_surface(a.points, a.triangles, partition, options).status, M3::Error_code::SUCCESS);
   EXPECT_EQ(result->map.build(partition).status, M3::Error_code::SUCCESS);
   const CGAL::Bbox_3 b = CGAL::Polygon_mesh_processing::bbox(m);
-  result->diagonal = std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                               CGAL::square(b.zmax() - b.zmin()));
+  result->diagonal = M3::internal::box_diagonal(b);
   return result;
 }
 

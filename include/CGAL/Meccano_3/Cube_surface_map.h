@@ -178,10 +178,7 @@ public:
   void for_each_vertex_in(int face, const Point& a, const Point& b, const Point& c, Index hint, Function f) const
   {
     using namespace internal;
-    const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
-    auto orient = [&](const Point& p, const Point& q, const Point& r) {
-      return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
-    };
+    auto orient = [&](const Point& p, const Point& q, const Point& r) { return face_orient(face, p, q, r); };
     const double area = orient(a, b, c);
     Point low, high;
     for(int i = 0; i < 3; ++i) {
@@ -253,9 +250,7 @@ public:
   {
     using namespace internal;
     const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
-    auto cross2 = [&](const Point& p, const Point& q, const Point& r) {
-      return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
-    };
+    auto cross2 = [&](const Point& p, const Point& q, const Point& r) { return face_orient(face, p, q, r); };
     // Along the face's border (a cube edge) the crossings are the map's vertices on the segment, where
     // a walk would stop at the first one: they are found as the vertices "in" the flat triangle (a, b, a).
     for(int axis : {a1, a2})

@@ -187,7 +187,7 @@ private:
       const double length = norm(ft.normal);
       if(!(length > 0)) return false;
       ft.normal = (1. / length) * ft.normal;
-      ft.area = orient(ft.face, ft.cube[0], ft.cube[1], ft.cube[2]);
+      ft.area = face_orient(ft.face, ft.cube[0], ft.cube[1], ft.cube[2]);
     }
     // The error at a cube point given by its barycentric coordinates b in a triangle of the fan.
     auto close = [&](const Fan_triangle& ft, const Point& surface_point, const std::array<double, 3>& b) {
@@ -238,7 +238,8 @@ private:
         for(const Fan_triangle& ft : fan) {
           if(!ok) return;
           if(ft.face != f) continue;
-          const double b0 = orient(f, p, ft.cube[1], ft.cube[2]) / ft.area, b1 = orient(f, ft.cube[0], p, ft.cube[2]) / ft.area;
+          const double b0 = face_orient(f, p, ft.cube[1], ft.cube[2]) / ft.area,
+                       b1 = face_orient(f, ft.cube[0], p, ft.cube[2]) / ft.area;
           const double b2 = 1. - b0 - b1;
           if(b0 >= 0 && b1 >= 0 && b2 >= 0) ok = close(ft, map_.surface_points()[w], {b0, b1, b2});
         }
@@ -257,12 +258,6 @@ private:
     internal::Vec3 normal;
     double area; // twice the signed area in the face's coordinates
   };
-
-  static double orient(int f, const Point& p, const Point& q, const Point& r)
-  {
-    const int a1 = (internal::face_axis(f) + 1) % 3, a2 = (internal::face_axis(f) + 2) % 3;
-    return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
-  }
 
   static int on_sides(const Point& c)
   {

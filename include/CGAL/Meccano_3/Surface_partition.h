@@ -89,6 +89,23 @@ struct Partition_report
 
 namespace internal {
 
+// The vertices and triangles of a triangle mesh as the arrays `partition_surface()` takes, the
+// vertices in their index order.
+template <class TriangleMesh>
+void triangle_soup(const TriangleMesh& surface, std::vector<Vec3>& points,
+                   std::vector<std::array<std::uint32_t, 3>>& triangles)
+{
+  points.clear();
+  triangles.clear();
+  for(auto v : vertices(surface)) points.push_back(to_vec(surface.point(v)));
+  for(auto f : faces(surface)) {
+    std::array<std::uint32_t, 3> t;
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, surface), surface)) t[i++] = static_cast<std::uint32_t>(v);
+    triangles.push_back(t);
+  }
+}
+
 // 1-to-4 midpoint subdivision: the same surface with four times the triangles.
 inline void subdivide(Triangle_surface& s)
 {

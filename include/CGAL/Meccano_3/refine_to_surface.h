@@ -328,8 +328,8 @@ private:
     // The crossings of F's edges with the surface's edges. PARAMETRIC: phi - L_F is largest along the
     // edges there, so that with the vertices inside this is the maximum over F of the piecewise
     // linear |phi - L_F|; along an edge it depends on the edge alone, and is kept for the other face
-    // of the edge (by the edge's newer vertex, which the edge's bisection made). GEOMETRIC: where phi bends along F's edges, the points where the surface is
-    // farthest from the plane of phi(F).
+    // of the edge (by the edge's newer vertex, which the edge's bisection made). GEOMETRIC: where phi
+    // bends along F's edges, the points where the surface is farthest from the plane of phi(F).
     for(int k = 0; k < 3 && error <= stop_above; ++k) {
       const Index a = v[k], b = v[(k + 1) % 3];
       if(geometric) {
@@ -365,7 +365,6 @@ private:
   {
     if(error_.size() < mesh_.element_index_end()) error_.resize(mesh_.element_index_end(), 0.f);
     marked_.clear();
-
     for(Index e = static_cast<Index>(new_from); e < mesh_.element_index_end(); ++e) {
       if(!mesh_.is_leaf(e)) continue;
       for(auto& points : face_points_) points.clear();

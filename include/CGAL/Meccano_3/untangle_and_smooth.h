@@ -329,7 +329,8 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
       sigma_abs += std::abs(sg);
     }
     const double eps = options.relative_epsilon * sigma_abs / double(e - b);
-    const double square_size = std::pow(sigma_abs / double(e - b), 2.); // (edge length^3)^2
+    // A step below a thousandth of the star's size (edge length ~ cbrt of the mean |sigma|) converges.
+    const double converged_step_square = 1e-6 * std::cbrt(std::pow(sigma_abs / double(e - b), 2.));
     const double delta = sigma_min < eps ? std::sqrt(eps * (eps - sigma_min)) : 0.;
     auto objective = [&](const Vec3& x, Vec3* g, double (*H)[3]) {
       if(g) {
@@ -389,8 +390,7 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
           break;
         }
       }
-      // Converged: no descent, or a step below a thousandth of the star's size.
-      if(!moved || dot(step_taken, step_taken) < 1e-6 * std::cbrt(square_size)) break;
+      if(!moved || dot(step_taken, step_taken) < converged_step_square) break;
     }
     // Only where the star is valid (delta = 0: an inverted tetrahedron makes the objective
     // infinite), so that over-relaxation never works against the untangling.

@@ -23,6 +23,21 @@
 
 namespace CGAL {
 namespace Meccano_3 {
+namespace internal {
+
+// The tetrahedra that are not positively oriented (inverted or flat) at `positions`.
+inline std::size_t count_inverted(const std::vector<Vec3>& positions,
+                                  const std::vector<std::array<std::uint32_t, 4>>& tetrahedra)
+{
+  std::size_t count = 0;
+  for(const auto& t : tetrahedra) {
+    const Vec3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]], &d = positions[t[3]];
+    count += !(dot(b - a, cross(c - a, d - a)) > 0);
+  }
+  return count;
+}
+
+} // namespace internal
 
 /// \ingroup PkgMeccano3Ref
 /// Moves every vertex of the boundary triangles (on the cube faces `boundary_patches`) from its cube

@@ -127,13 +127,7 @@ private:
     Meccano_result& r = *result_;
     std::vector<Vec3> points;
     std::vector<std::array<std::uint32_t, 3>> triangles;
-    for(auto v : vertices(surface)) points.push_back(to_vec(surface.point(v)));
-    for(auto f : faces(surface)) {
-      std::array<std::uint32_t, 3> t;
-      int i = 0;
-      for(auto v : vertices_around_face(halfedge(f, surface), surface)) t[i++] = static_cast<std::uint32_t>(v);
-      triangles.push_back(t);
-    }
+    triangle_soup(surface, points, triangles);
     Surface_partition partition;
     r.seconds_of(Meccano_stage::PARTITION) = timed([&] {
       Partition_options options;
@@ -152,8 +146,7 @@ private:
   {
     Meccano_result& r = *result_;
     const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
-    r.bounding_box_diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                        CGAL::square(box.zmax() - box.zmin()));
+    r.bounding_box_diagonal = box_diagonal(box);
     r.tolerance = settings_.tolerance > 0 ? settings_.tolerance : settings_.relative_tolerance * r.bounding_box_diagonal;
     r.seconds_of(Meccano_stage::REFINEMENT) = timed([&] {
       Surface_refinement_options options;
@@ -172,13 +165,7 @@ private:
 
   static std::size_t inverted(const Meccano_volume& volume)
   {
-    std::size_t count = 0;
-    for(const auto& t : volume.leaves.tetrahedra) {
-      const Vec3 &a = volume.positions[t[0]], &b = volume.positions[t[1]], &c = volume.positions[t[2]],
-                 &d = volume.positions[t[3]];
-      count += !(dot(b - a, cross(c - a, d - a)) > 0);
-    }
-    return count;
+    return count_inverted(volume.positions, volume.leaves.tetrahedra);
   }
 
   void map_boundary(const Cube_surface_map<K>& map, Meccano_volume& volume)

@@ -22,6 +22,13 @@ inline int face_id(int axis, int side) { return 2 * axis + (side ? 1 : 2); }
 inline int opposite_face(int face) { return face % 2 ? face + 1 : face - 1; }
 inline bool faces_adjacent(int f, int g) { return face_axis(f) != face_axis(g); }
 
+// Twice the signed area of the triangle (p, q, r) of cube points, in the two coordinates of `face`.
+inline double face_orient(int face, const Vec3& p, const Vec3& q, const Vec3& r)
+{
+  const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
+  return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
+}
+
 inline Vec3 face_normal(int face)
 {
   Vec3 n{0., 0., 0.};

@@ -45,6 +45,14 @@ inline double cube_root(double x)
   return y;
 }
 
+// The length of a box's diagonal (CGAL::Bbox_3 or any box with xmin() .. zmax()).
+template <class Box>
+double box_diagonal(const Box& b)
+{
+  const double x = b.xmax() - b.xmin(), y = b.ymax() - b.ymin(), z = b.zmax() - b.zmin();
+  return std::sqrt(x * x + y * y + z * z);
+}
+
 template <class Point>
 Vec3 to_vec(const Point& p)
 {
