@@ -41,7 +41,7 @@ struct Options
 {
   std::string input, mesh_file, vtu_file, parametrization_file, stats_file, patches_file, flattened_file;
   std::optional<double> tolerance, relative_tolerance;
-  std::optional<int> max_level, max_sweeps, repair_rounds;
+  std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds;
   int threads = 0;
   bool quiet = false, check = false, no_sliding = false;
 };
@@ -68,6 +68,7 @@ const std::string usage = std::string() +
   "  --flattened OUT.off    the partitioned surface with every vertex at its point on the unit cube\n"
   "  --max-level L          deepest bisection level of the cube mesh (default " + std::to_string(M3::defaults::max_level) + ")\n"
   "  --max-sweeps S         sweeps of each untangling and smoothing run (default " + std::to_string(M3::defaults::max_sweeps) + ")\n"
+  "  --sliding-sweeps S     sweeps over every vertex with the boundary sliding (default " + std::to_string(M3::defaults::sliding_sweeps) + ")\n"
   "  --repair-rounds R      rounds of bisecting the tetrahedra left inverted (default " + std::to_string(M3::defaults::repair_rounds) + ")\n"
   "  --no-sliding           keep the boundary vertices where the face maps put them\n"
   "  --threads N            number of threads (default: all cores)\n"
@@ -117,11 +118,12 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
       auto x = positive(v, a.c_str());
       if(!x) return std::nullopt;
       (a == "--tolerance" ? o.tolerance : o.relative_tolerance) = *x;
-    } else if(a == "--threads" || a == "--max-level" || a == "--max-sweeps" || a == "--repair-rounds") {
+    } else if(a == "--threads" || a == "--max-level" || a == "--max-sweeps" || a == "--sliding-sweeps" ||
+              a == "--repair-rounds") {
       if(!(v = value(i))) return std::nullopt;
       char* end = nullptr;
       const long x = std::strtol(v, &end, 10);
-      const bool zero_allowed = a == "--repair-rounds";
+      const bool zero_allowed = a == "--repair-rounds" || a == "--sliding-sweeps";
       if(end == v || *end != '\0' || x < (zero_allowed ? 0 : 1) || x > 100000) {
         error = a + " must be a " + (zero_allowed ? "non-negative" : "positive") + " whole number, not '" + v + "'";
         return std::nullopt;
@@ -129,6 +131,7 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
       (a == "--threads"      ? o.threads
        : a == "--max-level"  ? o.max_level.emplace()
        : a == "--max-sweeps" ? o.max_sweeps.emplace()
+       : a == "--sliding-sweeps" ? o.sliding_sweeps.emplace()
                              : o.repair_rounds.emplace()) = static_cast<int>(x);
     } else if(!a.empty() && a[0] == '-') {
       error = "unknown option " + a;
@@ -210,6 +213,7 @@ int main(int argc, char** argv)
               .tolerance(o.tolerance ? *o.tolerance : 0.)
               .max_level(o.max_level.value_or(M3::defaults::max_level))
               .max_sweeps(o.max_sweeps.value_or(M3::defaults::max_sweeps))
+              .sliding_sweeps(o.sliding_sweeps.value_or(M3::defaults::sliding_sweeps))
               .repair_rounds(o.repair_rounds.value_or(M3::defaults::repair_rounds))
               .boundary_sliding(!o.no_sliding);
   if(!o.quiet) std::fprintf(stderr, "meccano_mesh_3 %s\n", o.input.c_str());

@@ -128,6 +128,13 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
+  \cgalParamNBegin{sliding_sweeps}
+    \cgalParamDescription{sweeps of the optimization over every vertex with the boundary sliding (the later
+      ones visit only the vertices of the worst tetrahedra); each raises the mean quality a little, for
+      about 0.3 s per 500,000 tetrahedra on two cores}
+    \cgalParamType{`int`}
+    \cgalParamDefault{6}
+  \cgalParamNEnd
   \cgalParamNBegin{repair_rounds}
     \cgalParamDescription{how many times the tetrahedra still inverted, when the optimizer makes no more
       progress on them, are bisected and optimized again}
@@ -182,6 +189,7 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
   settings.max_tetrahedra = choose_parameter(get_parameter(np, mnp::max_tetrahedra), M3::defaults::max_tetrahedra);
   settings.max_sweeps = choose_parameter(get_parameter(np, mnp::max_sweeps), M3::defaults::max_sweeps);
   settings.boundary_sliding = choose_parameter(get_parameter(np, mnp::boundary_sliding), true);
+  settings.sliding_sweeps = choose_parameter(get_parameter(np, mnp::sliding_sweeps), M3::defaults::sliding_sweeps);
   settings.repair_rounds = choose_parameter(get_parameter(np, mnp::repair_rounds), M3::defaults::repair_rounds);
   auto visitor = choose_parameter(get_parameter(np, mnp::visitor), M3::Default_meccano_visitor());
   M3::Cube_surface_map<K>* map_output =
@@ -197,7 +205,7 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
     return result;
   };
   if(!(settings.tolerance >= 0) || !(settings.relative_tolerance > 0) || settings.max_level < 0 ||
-     settings.max_sweeps < 0 || (settings.size && !(*settings.size > 0)))
+     settings.max_sweeps < 0 || settings.sliding_sweeps < 0 || (settings.size && !(*settings.size > 0)))
     return finish(M3::Error_code::INVALID_PARAMETER, "a tolerance, size or limit is out of range");
 
   // 1. The input check, on a copy that the method owns (triangulated, outward).
@@ -224,7 +232,8 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
   soup.boundary_triangles = volume.leaves.boundary_triangles;
   soup.boundary_patches.assign(volume.leaves.boundary_patches.begin(), volume.leaves.boundary_patches.end());
   result.quality = M3::measure_mesh_quality(soup.points, soup.tetrahedra);
-  result.boundary = M3::check_boundary(soup.points.size(), soup.tetrahedra);
+  const auto face_uses = M3::internal::sorted_face_uses(soup.tetrahedra);
+  result.boundary = M3::internal::check_boundary(soup.points.size(), soup.tetrahedra, face_uses);
   result.tetrahedra = soup.tetrahedra.size();
   result.vertices = soup.points.size();
   result.boundary_triangles = soup.boundary_triangles.size();
@@ -235,7 +244,7 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
                   std::to_string(result.quality.inverted) + " inverted and " + std::to_string(result.quality.degenerate) +
                     " flat tetrahedra are left after the optimization");
   std::vector<typename C3T3::Vertex_handle> handles;
-  if(!M3::tetrahedron_soup_to_c3t3(soup, c3t3, &handles))
+  if(!M3::internal::tetrahedron_soup_to_c3t3(soup, face_uses, c3t3, &handles))
     return finish(M3::Error_code::OUTPUT_FAILED, "the mesh could not be stored in the C3T3");
   if constexpr(!is_default_parameter<NamedParameters, mnp::parametrization_map_t>::value) {
     auto parametrization = get_parameter(np, mnp::parametrization_map);

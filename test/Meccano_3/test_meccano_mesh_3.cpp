@@ -138,6 +138,8 @@ TEST(MeccanoMesh3, BadInputIsAnErrorAndNothingElse)
             M3::Error_code::PLACEMENT_FAILED);
   EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::relative_tolerance(1e-3).max_level(6)).status,
             M3::Error_code::REFINEMENT_LIMIT_REACHED);
+  EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::sliding_sweeps(-1)).status,
+            M3::Error_code::INVALID_PARAMETER);
   EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
 }
 
@@ -176,6 +178,20 @@ TEST(MeccanoMesh3, OptionsVisitorAndDeterminism)
   EXPECT_EQ(rc.sliding.inverted_before, rc.untangling.inverted_before) << "no sliding phase";
 }
 
+// The full sweeps with the boundary sliding are what raise the mean quality.
+TEST(MeccanoMesh3, SlidingSweepsRaiseTheMeanQuality)
+{
+  const Mesh surface = accepted_file("bear_bis.off");
+  C3T3 none, one, six;
+  const auto r0 = CGAL::meccano_mesh_3(surface, none, M3::parameters::relative_tolerance(0.002).sliding_sweeps(0));
+  const auto r1 = CGAL::meccano_mesh_3(surface, one, M3::parameters::relative_tolerance(0.002).sliding_sweeps(1));
+  const auto r6 = CGAL::meccano_mesh_3(surface, six, M3::parameters::relative_tolerance(0.002));
+  ASSERT_TRUE(r0.success() && r1.success() && r6.success()) << r0.message << r1.message << r6.message;
+  EXPECT_EQ(r0.tetrahedra, r6.tetrahedra);
+  EXPECT_GT(r1.quality.mean_mean_ratio, r0.quality.mean_mean_ratio + 0.005);
+  EXPECT_GT(r6.quality.mean_mean_ratio, r1.quality.mean_mean_ratio + 0.005);
+}
+
 // The corpus: every closed genus-zero model of CGAL's data set (label `large`).
 class GenusZeroModelMesh : public testing::TestWithParam<std::string>
 {};
@@ -199,14 +215,14 @@ const std::map<std::string, Known_exception>& known_exceptions()
   static const std::map<std::string, Known_exception> exceptions = {
     {"corner.off", {true, 0., crease}},           {"corner_poly.off", {true, 0., crease}},
     {"corner_with_sharp_edge.off", {true, 0., crease}}, {"cross.off", {true, 0.13, crease}},
-    {"fandisk-box.off", {true, 0.03, crease}},    {"spool.off", {true, 0., crease}},
+    {"fandisk-box.off", {true, 0.01, crease}},    {"spool.off", {true, 0., crease}},
     {"oblong.off", {true, 0., thin}},             {"oblong-shuffled.off", {true, 0., thin}},
     {"u.off", {true, 0., thin}},                  {"cross_quad.off", {false, 0.13, cad}},
-    {"beam.off", {false, 0.02, cad}},             {"horizons-domain.off", {false, 0.10, cad}},
-    {"retinal.off", {false, 0.05, limbs}},        {"dragknob.off", {false, 0.11, cad}},
-    {"handle.off", {false, 0.14, limbs}},         {"colored_tetra.ply", {false, 0.13, cad}},
-    {"tetrahedron.off", {false, 0.12, cad}},      {"reference_tetrahedron.off", {false, 0.12, cad}},
-    {"part.off", {false, 0.13, cad}},             {"cactus.off", {false, 0.14, limbs}}};
+    {"beam.off", {false, 0.05, cad}},             {"horizons-domain.off", {false, 0.12, cad}},
+    {"retinal.off", {false, 0.05, limbs}},        {"dragknob.off", {false, 0.13, cad}},
+    {"hand.off", {false, 0.14, limbs}},           {"homer.off", {false, 0.14, limbs}},
+    {"colored_tetra.ply", {false, 0.13, cad}},    {"tetrahedron.off", {false, 0.14, cad}},
+    {"reference_tetrahedron.off", {false, 0.14, cad}}, {"part.off", {false, 0.13, cad}}};
   return exceptions;
 }
 

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <random>
+#include <map>
 #include <set>
 
 namespace {
@@ -185,6 +186,7 @@ struct Plane_sliding
     x = {points[v][0] + du, points[v][1] + dv, 0.};
     return true;
   }
+  void take(std::uint32_t) {}
   bool commit(std::uint32_t v)
   {
     if(accept) committed.insert(v);
@@ -221,6 +223,50 @@ TEST(UntangleAndSmooth, SlidingVerticesStayOnTheirSurface)
   for(std::size_t v = 0; v < g.points.size(); ++v)
     if(freedom[v] == M3::Vertex_freedom::SLIDING) EXPECT_EQ(g.points[v][2], 0.);
   EXPECT_FALSE(sliding.committed.empty());
+}
+
+double distance(const Vec3& a, const Vec3& b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Plane sliding whose commits refuse the positions farther than `limit` from where each vertex began.
+struct Bounded_plane_sliding
+{
+  std::vector<Vec3>& points;
+  const std::vector<Vec3> origin;
+  double limit;
+  std::map<std::uint32_t, Vec3> last, trial;
+  void tangent(std::uint32_t, Vec3* J) const
+  {
+    J[0] = {1., 0., 0.};
+    J[1] = {0., 1., 0.};
+  }
+  bool move(std::uint32_t v, double du, double dv, Vec3& x)
+  {
+    x = last[v] = {points[v][0] + du, points[v][1] + dv, 0.};
+    return true;
+  }
+  void take(std::uint32_t v) { trial[v] = last[v]; }
+  bool commit(std::uint32_t v) { return distance(trial[v], origin[v]) <= limit; }
+};
+
+// The steps of a visit are checked once, at its end; when that check refuses them, the vertex takes
+// them again one by one, each checked: it still moves, as far as its constraint allows.
+TEST(UntangleAndSmooth, RefusedVisitsAreTakenAgainStepByStep)
+{
+  Grid g(5);
+  const auto freedom = shake_bottom_face(g);
+  Bounded_plane_sliding sliding{g.points, g.points, 0.05};
+  M3::untangle_and_smooth(g.points, g.tetrahedra, freedom, M3::Untangling_options(), &sliding);
+  std::size_t moved = 0;
+  for(std::size_t v = 0; v < g.points.size(); ++v) {
+    if(freedom[v] != M3::Vertex_freedom::SLIDING) continue;
+    EXPECT_LE(distance(g.points[v], sliding.origin[v]), 0.05);
+    EXPECT_EQ(g.points[v][2], 0.);
+    moved += g.points[v] != sliding.origin[v];
+  }
+  EXPECT_GT(moved, 0u);
 }
 
 TEST(UntangleAndSmooth, RefusedCommitsLeaveSlidingVerticesInPlace)

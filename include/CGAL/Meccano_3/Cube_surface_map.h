@@ -33,6 +33,10 @@
 #include <string>
 #include <vector>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_for.h>
+#endif
+
 namespace CGAL {
 namespace Meccano_3 {
 
@@ -83,7 +87,7 @@ public:
     patch_ = partition.patch;
     cube_.assign(points_.size(), Point{0., 0., 0.});
     set_borders(partition, report);
-    for(int f = 1; f <= 6 && report.status == Error_code::SUCCESS; ++f) map_patch(partition, f, report);
+    if(report.status == Error_code::SUCCESS) map_patches(partition, report);
     if(report.status == Error_code::SUCCESS) check(report);
     if(report.status != Error_code::SUCCESS) {
       clear();
@@ -384,6 +388,29 @@ private:
         const double t = i + 1 == path.size() ? 1. : length[i] / length.back();
         cube_[path[i]] = c0 + t * (c1 - c0);
         border_[path[i]] = 1;
+      }
+    }
+  }
+
+  // The six patches are independent (each writes the cube points of its inner vertices): mapped in
+  // parallel, their figures gathered in face order.
+  void map_patches(const Surface_partition& partition, Face_map_report& report)
+  {
+    std::array<Face_map_report, 6> patch_reports;
+    auto map_one = [&](int f) { map_patch(partition, f, patch_reports[f - 1]); };
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::parallel_for(1, 7, map_one);
+#else
+    for(int f = 1; f <= 6; ++f) map_one(f);
+#endif
+    for(int f = 1; f <= 6; ++f) {
+      const Face_map_report& r = patch_reports[f - 1];
+      report.patch_vertices[f - 1] = r.patch_vertices[f - 1];
+      report.patch_triangles[f - 1] = r.patch_triangles[f - 1];
+      report.border_discrepancy = std::max(report.border_discrepancy, r.border_discrepancy);
+      if(r.status != Error_code::SUCCESS && report.status == Error_code::SUCCESS) {
+        report.status = r.status;
+        report.message = r.message;
       }
     }
   }

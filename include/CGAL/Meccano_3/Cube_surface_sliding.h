@@ -49,7 +49,7 @@ public:
     : map_(map), cube_(cube_points), face_(vertex_face), tetrahedra_(tetrahedra), positions_(positions),
       boundary_triangles_(boundary_triangles), boundary_patches_(boundary_patches), tolerance_(tolerance),
       measure_(measure),
-      pending_(cube_points.size()),
+      pending_(cube_points.size()), trial_(cube_points.size()), tried_(cube_points.size(), 0),
       star_begin_(cube_points.size() + 1, 0), fan_begin_(cube_points.size() + 1, 0)
   {
     for(const auto& t : boundary_triangles)
@@ -89,9 +89,12 @@ public:
   {
     using namespace internal;
     const int f = face_[v];
-    std::array<double, 3> bary;
-    triangle_[v] = map_.locate(f, cube_[v], bary, triangle_[v]);
-    const auto& tri = map_.triangles()[triangle_[v]];
+    Index t = tried_[v] ? trial_[v].triangle : triangle_[v];
+    if(!tried_[v]) {
+      std::array<double, 3> bary;
+      t = triangle_[v] = map_.locate(f, cube_[v], bary, t);
+    }
+    const auto& tri = map_.triangles()[t];
     const int a1 = (face_axis(f) + 1) % 3, a2 = (face_axis(f) + 2) % 3;
     const auto& c = map_.cube_points();
     const auto& P = map_.surface_points();
@@ -116,7 +119,8 @@ public:
   {
     using namespace internal;
     const int f = face_[v];
-    Point c = cube_[v];
+    const Point& from = tried_[v] ? trial_[v].cube_point : cube_[v];
+    Point c = from;
     const int axis = edge_axis(c);
     if(axis >= 0) {
       c[axis] += du;
@@ -127,7 +131,7 @@ public:
     // Stay strictly inside the face (or the edge): the vertex keeps its place in the cube's structure.
     const double margin = 1e-12;
     for(int a = 0; a < 3; ++a)
-      if(c[a] != cube_[v][a] && !(c[a] > margin && c[a] < 1. - margin)) return false;
+      if(c[a] != from[a] && !(c[a] > margin && c[a] < 1. - margin)) return false;
     for(std::size_t k = star_begin_[v]; k < star_begin_[v + 1]; ++k) {
       const auto& t = tetrahedra_[star_[k]];
       const Point& p0 = t[0] == v ? c : cube_[t[0]];
@@ -137,7 +141,7 @@ public:
       if(!(dot(p1 - p0, cross(p2 - p0, p3 - p0)) > 0)) return false;
     }
     std::array<double, 3> bary;
-    const Index t = map_.locate(f, c, bary, triangle_[v]);
+    const Index t = map_.locate(f, c, bary, tried_[v] ? trial_[v].triangle : triangle_[v]);
     const auto& tri = map_.triangles()[t];
     const auto& P = map_.surface_points();
     position = bary[0] * P[tri[0]] + bary[1] * P[tri[1]] + bary[2] * P[tri[2]];
@@ -145,10 +149,18 @@ public:
     return true;
   }
 
-  /// Takes the last move of v if its boundary triangles stay within the tolerance.
+  void take(std::uint32_t v)
+  {
+    trial_[v] = pending_[v];
+    tried_[v] = 1;
+  }
+
+  /// Moves v to its trial position if its boundary triangles stay within the tolerance there.
   bool commit(std::uint32_t v)
   {
-    const Pending& p = pending_[v];
+    if(!tried_[v]) return true;
+    tried_[v] = 0;
+    const Pending& p = trial_[v];
     if(!close_to_surface(v, p.cube_point, p.position, p.triangle)) return false;
     cube_[v] = p.cube_point;
     triangle_[v] = p.triangle;
@@ -289,7 +301,8 @@ private:
     Point cube_point, position;
     Index triangle;
   };
-  std::vector<Pending> pending_;
+  std::vector<Pending> pending_, trial_; // the last move, the trial position of each vertex
+  std::vector<char> tried_;              // has the vertex a trial position away from its own?
   std::vector<std::size_t> star_begin_, fan_begin_;
   std::vector<std::uint32_t> star_, fan_;
 };

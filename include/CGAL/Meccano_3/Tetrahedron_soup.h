@@ -8,6 +8,8 @@
 #ifndef CGAL_MECCANO_3_TETRAHEDRON_SOUP_H
 #define CGAL_MECCANO_3_TETRAHEDRON_SOUP_H
 
+#include <CGAL/Meccano_3/internal/flat_mesh.h>
+
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polyhedral_mesh_domain_3.h>
@@ -19,12 +21,10 @@
 #include <array>
 #include <climits>
 #include <cstdint>
+#include <iterator>
 #include <type_traits>
 #include <vector>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
 
 namespace CGAL {
 namespace Meccano_3 {
@@ -72,42 +72,47 @@ struct Face_use
 };
 
 // The faces of all tetrahedra, sorted: the uses of one face are consecutive, in tetrahedron order.
-// The keys are distinct, so the parallel sort gives the same order as a sequential one.
+// Made in parallel, then counting-sorted by their smallest vertex, each (small) bucket sorted last:
+// several times faster than one sort of all the faces.
 template <class TetrahedronRange>
 std::vector<Face_use> sorted_face_uses(const TetrahedronRange& tetrahedra)
 {
-  std::vector<Face_use> uses;
-  uses.reserve(4 * tetrahedra.size());
-  std::uint32_t t = 0;
-  for(const auto& tet : tetrahedra) {
+  const std::size_t n = std::size(tetrahedra);
+
+  std::vector<Face_use> faces(4 * n);
+  for_each_index(n, [&](std::size_t t) {
+    const auto& tet = tetrahedra[t];
     for(std::uint32_t i = 0; i < 4; ++i) {
-      std::array<std::uint32_t, 3> key{tet[(i + 1) % 4], tet[(i + 2) % 4], tet[(i + 3) % 4]};
+      std::array<std::uint32_t, 3> key{std::uint32_t(tet[(i + 1) % 4]), std::uint32_t(tet[(i + 2) % 4]),
+                                       std::uint32_t(tet[(i + 3) % 4])};
       std::sort(key.begin(), key.end());
-      uses.push_back({(std::uint64_t(key[0]) << 32) | key[1], (std::uint64_t(key[2]) << 32) | (4 * t + i)});
+      faces[4 * t + i] = {(std::uint64_t(key[0]) << 32) | key[1], (std::uint64_t(key[2]) << 32) | std::uint32_t(4 * t + i)};
     }
-    ++t;
+  });
+  std::vector<std::size_t> begin;
+  for(const Face_use& u : faces) {
+    const std::size_t smallest = std::size_t(u.ab >> 32);
+    if(begin.size() < smallest + 2) begin.resize(smallest + 2, 0);
+    ++begin[smallest + 1];
   }
-#ifdef CGAL_LINKED_WITH_TBB
-  tbb::parallel_sort(uses.begin(), uses.end());
-#else
-  std::sort(uses.begin(), uses.end());
-#endif
+  for(std::size_t k = 1; k < begin.size(); ++k) begin[k] += begin[k - 1];
+  std::vector<Face_use> uses(faces.size());
+  {
+    std::vector<std::size_t> fill(begin);
+    for(const Face_use& u : faces) uses[fill[std::size_t(u.ab >> 32)]++] = u;
+  }
+  for_each_index(begin.empty() ? 0 : begin.size() - 1,
+                 [&](std::size_t k) { std::sort(uses.begin() + begin[k], uses.begin() + begin[k + 1]); });
   return uses;
 }
 
-} // namespace internal
-
-/// \ingroup PkgMeccano3Ref
-/// The faces of `tetrahedra` that belong to one tetrahedron only, oriented outward (for positively
-/// oriented tetrahedra), in the order of the tetrahedra. `overshared_faces` receives the number of
-/// faces shared by more than two tetrahedra, which a conforming mesh never has.
+// `boundary_faces()` from the sorted face uses of the tetrahedra.
 template <class TetrahedronRange>
 std::vector<std::array<std::uint32_t, 3>> boundary_faces(const TetrahedronRange& tetrahedra,
-                                                         std::size_t* overshared_faces = nullptr)
+                                                         const std::vector<Face_use>& uses, std::size_t* overshared_faces)
 {
   // Face i of (v0, v1, v2, v3) is opposite v_i, listed so that its normal points out of the tetrahedron.
   static const int face_vertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  const auto uses = internal::sorted_face_uses(tetrahedra);
   std::vector<std::pair<std::uint32_t, std::uint8_t>> single;
   std::size_t overshared = 0;
   for(std::size_t i = 0; i < uses.size();) {
@@ -128,17 +133,25 @@ std::vector<std::array<std::uint32_t, 3>> boundary_faces(const TetrahedronRange&
   return result;
 }
 
+} // namespace internal
+
 /// \ingroup PkgMeccano3Ref
-/// Fills `c3t3` with the tetrahedra of `soup`, every cell in subdomain 1 and every boundary facet in
-/// the complex with its patch id. The triangulation is valid combinatorially (it is not Delaunay:
-/// never give it to Mesh_3's optimizers): its data structure is built directly as CGAL's tet-soup
-/// builder (`CGAL::build_triangulation()`) does, with one infinite cell on each boundary facet, but
-/// matching faces in sorted arrays, which is deterministic and several times faster. Returns false,
-/// leaving `c3t3` empty, when the soup is not a conforming mesh with a closed manifold boundary.
-/// `vertex_handles` (optional) receives the vertex of each point.
+/// The faces of `tetrahedra` that belong to one tetrahedron only, oriented outward (for positively
+/// oriented tetrahedra), in the order of the tetrahedra. `overshared_faces` receives the number of
+/// faces shared by more than two tetrahedra, which a conforming mesh never has.
+template <class TetrahedronRange>
+std::vector<std::array<std::uint32_t, 3>> boundary_faces(const TetrahedronRange& tetrahedra,
+                                                         std::size_t* overshared_faces = nullptr)
+{
+  return internal::boundary_faces(tetrahedra, internal::sorted_face_uses(tetrahedra), overshared_faces);
+}
+
+namespace internal {
+
+// `tetrahedron_soup_to_c3t3()` with the sorted face uses of the soup's tetrahedra.
 template <class Point_3, class C3T3>
-bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3,
-                              std::vector<typename C3T3::Vertex_handle>* vertex_handles = nullptr)
+bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, const std::vector<Face_use>& uses, C3T3& c3t3,
+                              std::vector<typename C3T3::Vertex_handle>* vertex_handles)
 {
   using Tr = typename C3T3::Triangulation;
   using Vertex_handle = typename Tr::Vertex_handle;
@@ -167,7 +180,6 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3,
   }
 
   // Faces of the tetrahedra, matched in pairs; the single ones are the boundary.
-  const auto uses = internal::sorted_face_uses(soup.tetrahedra);
   // Patch ids of the boundary triangles, by sorted vertex triple.
   std::vector<std::pair<std::array<std::uint32_t, 3>, int>> patches;
   for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
@@ -236,6 +248,23 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3,
   c3t3.rescan_after_load_of_triangulation();
   if(vertex_handles) vertex_handles->swap(handles);
   return true;
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Ref
+/// Fills `c3t3` with the tetrahedra of `soup`, every cell in subdomain 1 and every boundary facet in
+/// the complex with its patch id. The triangulation is valid combinatorially (it is not Delaunay:
+/// never give it to Mesh_3's optimizers): its data structure is built directly as CGAL's tet-soup
+/// builder (`CGAL::build_triangulation()`) does, with one infinite cell on each boundary facet, but
+/// matching faces in sorted arrays, which is deterministic and several times faster. Returns false,
+/// leaving `c3t3` empty, when the soup is not a conforming mesh with a closed manifold boundary.
+/// `vertex_handles` (optional) receives the vertex of each point.
+template <class Point_3, class C3T3>
+bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3,
+                              std::vector<typename C3T3::Vertex_handle>* vertex_handles = nullptr)
+{
+  return internal::tetrahedron_soup_to_c3t3(soup, internal::sorted_face_uses(soup.tetrahedra), c3t3, vertex_handles);
 }
 
 /// \ingroup PkgMeccano3Ref

@@ -207,12 +207,15 @@ struct Boundary_check
   bool manifold() const { return overshared_faces == 0 && non_manifold_edges == 0 && non_manifold_vertices == 0; }
 };
 
-/// \ingroup PkgMeccano3Ref
+namespace internal {
+
+// `check_boundary()` with the sorted face uses of the tetrahedra.
 template <class TetrahedronRange>
-Boundary_check check_boundary(std::size_t number_of_points, const TetrahedronRange& tetrahedra)
+Boundary_check check_boundary(std::size_t number_of_points, const TetrahedronRange& tetrahedra,
+                              const std::vector<Face_use>& uses)
 {
   Boundary_check b;
-  const auto triangles = boundary_faces(tetrahedra, &b.overshared_faces);
+  const auto triangles = boundary_faces(tetrahedra, uses, &b.overshared_faces);
   const internal::Polygon_soup_topology t = internal::polygon_soup_topology(number_of_points, triangles);
   b.boundary_triangles = triangles.size();
   std::vector<char> used(number_of_points, 0);
@@ -225,6 +228,15 @@ Boundary_check check_boundary(std::size_t number_of_points, const TetrahedronRan
   b.non_manifold_vertices = t.non_manifold_vertices;
   b.components = t.components;
   return b;
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Ref
+template <class TetrahedronRange>
+Boundary_check check_boundary(std::size_t number_of_points, const TetrahedronRange& tetrahedra)
+{
+  return internal::check_boundary(number_of_points, tetrahedra, internal::sorted_face_uses(tetrahedra));
 }
 
 /// \ingroup PkgMeccano3Ref

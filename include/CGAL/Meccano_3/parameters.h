@@ -31,6 +31,7 @@ namespace internal_np {
   X(max_tetrahedra)                                                                                   \
   X(max_sweeps)                                                                                       \
   X(boundary_sliding)                                                                                 \
+  X(sliding_sweeps)                                                                                   \
   X(repair_rounds)                                                                                    \
   X(parametrization_map)                                                                              \
   X(surface_map_output)                                                                               \
@@ -74,6 +75,7 @@ constexpr double relative_tolerance = 0.001; ///< of the input's bounding-box di
 constexpr int max_level = 150;
 constexpr std::size_t max_tetrahedra = 50000000;
 constexpr int max_sweeps = 100;
+constexpr int sliding_sweeps = 6;
 constexpr int repair_rounds = 1;
 } // namespace defaults
 

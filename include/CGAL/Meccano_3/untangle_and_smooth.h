@@ -9,6 +9,7 @@
 #ifndef CGAL_MECCANO_3_UNTANGLE_AND_SMOOTH_H
 #define CGAL_MECCANO_3_UNTANGLE_AND_SMOOTH_H
 
+#include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <algorithm>
@@ -18,11 +19,6 @@
 #include <cstdint>
 #include <limits>
 #include <vector>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
 
 namespace CGAL {
 namespace Meccano_3 {
@@ -85,6 +81,7 @@ struct No_sliding
 {
   void tangent(std::uint32_t, std::array<double, 3>* J) const { J[0] = J[1] = {0., 0., 0.}; }
   bool move(std::uint32_t, double, double, std::array<double, 3>&) const { return false; }
+  void take(std::uint32_t) const {}
   bool commit(std::uint32_t) const { return false; }
 };
 
@@ -124,31 +121,39 @@ struct Tetrahedron_term
   {
     const Vec3 d = x - g;
     const double F = c0 + 1.5 * dot(d, d);
-    const double sg = sigma(x);
-    const double r = std::sqrt(sg * sg + 4. * delta * delta);
-    const double h = sg > 0 ? 0.5 * (sg + r) : 2. * delta * delta / (r - sg); // no cancellation
+    const double sg = s0 + dot(s, d);
+    // h(sigma) and its derivatives; h = sigma when delta = 0 (a valid star, the common case).
+    double h = sg, h1 = 1., h2 = 0.;
+    if(delta != 0.) {
+      const double r = std::sqrt(sg * sg + 4. * delta * delta);
+      h = sg > 0 ? 0.5 * (sg + r) : 2. * delta * delta / (r - sg); // no cancellation
+      h1 = 0.5 * (1. + sg / r);
+      h2 = 2. * delta * delta / (r * r * r);
+    }
     if(!(h > 0)) return std::numeric_limits<double>::infinity();
-    const double h13 = cube_root(h), h23 = h13 * h13;
-    const double D = 3. * h23;
-    const double eta = F / D;
+    const double h13 = cube_root(h), inverse_h23 = 1. / (h13 * h13);
+    const double eta = F * inverse_h23 / 3.; // F / D with D = 3 h^(2/3)
     const double value = p == 1. ? eta : power(eta, p);
     if(!gradient) return value;
-    const double h1 = r > 0 ? 0.5 * (1. + sg / r) : 0.5;
-    const double h2 = r > 0 ? 2. * delta * delta / (r * r * r) : 0.;
-    const double dD = 2. * h1 / h13;                                  // times s
-    const double ddD = 2. * (-h1 * h1 / (3. * h13 * h) + h2 / h13);   // times s s^T
+    const double inverse_h13 = h13 * inverse_h23, inverse_D = inverse_h23 / 3.;
+    const double dD = 2. * h1 * inverse_h13;                                   // times s
+    const double ddD = 2. * inverse_h13 * (h2 - h1 * h1 * inverse_h13 * inverse_h23 / 3.); // times s s^T
     // grad eta = 3 d / D - F dD s / D^2
-    const double a1 = 3. / D, a2 = -F * dD / (D * D);
+    const double a1 = inverse_h23, a2 = -F * dD * inverse_D * inverse_D;
     const Vec3 ge = a1 * d + a2 * s;
     // hess eta = 3 I / D - 3 (d s^T + s d^T) dD / D^2 + (2 F dD^2 / D^3 - F ddD / D^2) s s^T
-    const double b1 = -3. * dD / (D * D), b2 = 2. * F * dD * dD / (D * D * D) - F * ddD / (D * D);
+    const double b1 = -3. * dD * inverse_D * inverse_D;
+    const double b2 = F * inverse_D * inverse_D * (2. * dD * dD * inverse_D - ddD);
     const double w = p == 1. ? 1. : p * value / eta;
     const double w2 = p == 1. ? 0. : (p - 1.) * w / eta;
     for(int i = 0; i < 3; ++i) {
       (*gradient)[i] += w * ge[i];
-      for(int j = 0; j < 3; ++j)
-        hessian[i][j] += w * ((i == j ? a1 : 0.) + b1 * (d[i] * s[j] + s[i] * d[j]) + b2 * s[i] * s[j]) +
-                         w2 * ge[i] * ge[j];
+      for(int j = i; j < 3; ++j) {
+        const double hij = w * ((i == j ? a1 : 0.) + b1 * (d[i] * s[j] + s[i] * d[j]) + b2 * s[i] * s[j]) +
+                           w2 * ge[i] * ge[j];
+        hessian[i][j] += hij;
+        if(j != i) hessian[j][i] += hij;
+      }
     }
     return value;
   }
@@ -216,12 +221,17 @@ inline bool newton_direction(double (*H)[3], const Vec3& g, int n, Vec3& d)
 ///
 /// SLIDING vertices move on a surface through `sliding`, a model with
 ///   `void tangent(std::uint32_t v, std::array<double,3> J[2])`: the derivatives of the vertex's
-///     position along its two local coordinates (the second one zero for a vertex on a curve);
+///     trial position along its two local coordinates (the second one zero for a vertex on a curve);
 ///   `bool move(std::uint32_t v, double du, double dv, std::array<double,3>& position)`: the position
-///     after the displacement (du, dv) of its local coordinates, or false if it is not allowed;
-///   `bool commit(std::uint32_t v)`: keeps the last position computed by `move` for v, or returns
-///     false if it is refused after all (a costlier check, made only for the moves that the
-///     objective would take).
+///     after the displacement (du, dv) of the trial position's local coordinates, or false if it is
+///     not allowed;
+///   `void take(std::uint32_t v)`: the last position computed by `move` for v becomes its trial
+///     position (at first, the trial position is the vertex's position);
+///   `bool commit(std::uint32_t v)`: makes the trial position the vertex's position, or returns false
+///     if it is refused after all (a costlier check) and takes the trial position back to the
+///     vertex's position.
+/// A sliding vertex's Newton steps are checked by `commit` once, at the end of its visit; only when
+/// that fails does it take them again from where it was, with each step checked.
 template <class Sliding = No_sliding>
 Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points,
                                       const std::vector<std::array<std::uint32_t, 4>>& tetrahedra,
@@ -234,17 +244,10 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   Untangling_report report;
   const std::size_t n = points.size();
 
-  // Stars: the tetrahedra around each vertex (CSR).
-  std::vector<std::size_t> star_begin(n + 1, 0);
-  for(const auto& t : tetrahedra)
-    for(std::uint32_t v : t) ++star_begin[v + 1];
-  for(std::size_t v = 0; v < n; ++v) star_begin[v + 1] += star_begin[v];
-  std::vector<std::uint32_t> star(star_begin[n]);
-  {
-    std::vector<std::size_t> fill(star_begin.begin(), star_begin.end() - 1);
-    for(std::uint32_t t = 0; t < tetrahedra.size(); ++t)
-      for(std::uint32_t v : tetrahedra[t]) star[fill[v]++] = t;
-  }
+  // Stars: the tetrahedra around each vertex.
+  const Vertex_stars stars(n, tetrahedra);
+  const std::vector<std::size_t>& star_begin = stars.begin;
+  const std::vector<std::uint32_t>& star = stars.star;
 
   // The even permutation of each tetrahedron that puts a given vertex last.
   static const int last[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
@@ -256,22 +259,12 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
     const double q = squares > 0 ? 12. * cube_root(0.25 * det * det) / squares : 0.;
     return det > 0 ? q : -q;
   };
-  // f(i) for i in [0, count), in parallel when asked and worth it (f must not depend on the order).
-  auto for_each_index = [&](std::size_t count, auto&& f) {
-#ifdef CGAL_LINKED_WITH_TBB
-    if(options.parallel && count > 256) {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 64), [&](const tbb::blocked_range<std::size_t>& r) {
-        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
-      });
-      return;
-    }
-#endif
-    for(std::size_t i = 0; i < count; ++i) f(i);
-  };
+  auto for_each_vertex_or_tetrahedron = [&](std::size_t count, auto&& f) { for_each_index(count, f, options.parallel, 64); };
+
   // The quality of every tetrahedron, kept up to date after each sweep (only the stars of the
   // visited vertices change), and its summary, summed in a fixed order.
   std::vector<double> quality(tetrahedra.size());
-  for_each_index(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
+  for_each_vertex_or_tetrahedron(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
   auto measure = [&](std::size_t& inverted, double& min_q, double& mean_q) {
     inverted = 0;
     min_q = INFINITY;
@@ -292,17 +285,30 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   std::vector<int> colour(n, -1);
   std::vector<std::vector<std::uint32_t>> classes;
   {
+    // The smallest colour unused around v: from a bit set of the first 64 colours (the meshes here
+    // need about 30), from the sorted colours beyond.
     std::vector<int> used;
     for(std::uint32_t v : movable) {
-      used.clear();
+      std::uint64_t taken = 0;
+      bool many = false;
       for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
-        for(std::uint32_t w : tetrahedra[star[k]])
-          if(colour[w] >= 0) used.push_back(colour[w]);
-      std::sort(used.begin(), used.end());
+        for(std::uint32_t w : tetrahedra[star[k]]) {
+          const int u = colour[w];
+          if(u >= 64) many = true;
+          else if(u >= 0) taken |= std::uint64_t(1) << u;
+        }
       int c = 0;
-      for(int u : used)
-        if(u == c) ++c;
-        else if(u > c) break;
+      while(c < 64 && (taken >> c & 1)) ++c;
+      if(c == 64 && many) {
+        used.clear();
+        for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
+          for(std::uint32_t w : tetrahedra[star[k]])
+            if(colour[w] >= 64) used.push_back(colour[w]);
+        std::sort(used.begin(), used.end());
+        for(int u : used)
+          if(u == c) ++c;
+          else if(u > c) break;
+      }
       colour[v] = c;
       if(int(classes.size()) <= c) classes.resize(c + 1);
       classes[c].push_back(v);
@@ -343,54 +349,70 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
     };
     const bool slides = freedom[v] == Vertex_freedom::SLIDING;
     const Vec3 start = points[v];
+    Vec3 refused{NAN, NAN, NAN}; // the end of the steps the commit refused, not tried again
     double start_value = 0;
-    for(int step = 0; step < options.newton_steps; ++step) {
-      Vec3 g;
-      double H[3][3];
-      const double value = objective(points[v], &g, H);
-      if(step == 0) start_value = value;
-      Vec3 direction;
-      Vec3 J[2];
-      int dimension = 3;
-      if(slides) {
-        sliding->tangent(v, J);
-        dimension = dot(J[1], J[1]) > 0 ? 2 : 1;
-        // Gradient and Hessian in the local coordinates: J^T g, J^T H J.
-        Vec3 gl{0., 0., 0.};
-        double Hl[3][3] = {{0}};
-        for(int i = 0; i < dimension; ++i) {
-          gl[i] = dot(J[i], g);
-          for(int j = 0; j < dimension; ++j) {
-            const Vec3 HJ{dot(Vec3{H[0][0], H[0][1], H[0][2]}, J[j]), dot(Vec3{H[1][0], H[1][1], H[1][2]}, J[j]),
-                          dot(Vec3{H[2][0], H[2][1], H[2][2]}, J[j])};
-            Hl[i][j] = dot(J[i], HJ);
-          }
-        }
-        if(dimension == 1) Hl[1][1] = 1.;
-        if(!newton_direction(Hl, gl, dimension, direction)) break;
-        if(dimension == 1) direction[1] = 0.;
-      } else if(!newton_direction(H, g, 3, direction)) {
-        break;
-      }
-      // Backtracking line search on the objective.
-      double alpha = 1.;
-      bool moved = false;
-      Vec3 step_taken{0., 0., 0.};
-      for(int k = 0; k < 12; ++k, alpha *= 0.5) {
-        Vec3 x;
+    // Newton steps from points[v]. A sliding vertex's steps are trial positions, each committed when
+    // check_each (the line search goes on when a commit is refused).
+    auto descend = [&](bool check_each) {
+      for(int step = 0; step < options.newton_steps; ++step) {
+        Vec3 g;
+        double H[3][3];
+        const double value = objective(points[v], &g, H);
+        if(step == 0) start_value = value;
+        Vec3 direction;
+        Vec3 J[2];
+        int dimension = 3;
         if(slides) {
-          if(!sliding->move(v, alpha * direction[0], alpha * direction[1], x)) continue;
-        } else {
-          x = points[v] + alpha * direction;
+          sliding->tangent(v, J);
+          dimension = dot(J[1], J[1]) > 0 ? 2 : 1;
+          // Gradient and Hessian in the local coordinates: J^T g, J^T H J.
+          Vec3 gl{0., 0., 0.};
+          double Hl[3][3] = {{0}};
+          for(int i = 0; i < dimension; ++i) {
+            gl[i] = dot(J[i], g);
+            for(int j = 0; j < dimension; ++j) {
+              const Vec3 HJ{dot(Vec3{H[0][0], H[0][1], H[0][2]}, J[j]), dot(Vec3{H[1][0], H[1][1], H[1][2]}, J[j]),
+                            dot(Vec3{H[2][0], H[2][1], H[2][2]}, J[j])};
+              Hl[i][j] = dot(J[i], HJ);
+            }
+          }
+          if(dimension == 1) Hl[1][1] = 1.;
+          if(!newton_direction(Hl, gl, dimension, direction)) break;
+          if(dimension == 1) direction[1] = 0.;
+        } else if(!newton_direction(H, g, 3, direction)) {
+          break;
         }
-        if(objective(x, nullptr, nullptr) < value && (!slides || sliding->commit(v))) {
+        // Backtracking line search on the objective.
+        double alpha = 1.;
+        bool moved = false;
+        Vec3 step_taken{0., 0., 0.};
+        // Checked steps go down to an eighth of Newton's only: the vertex is then held by its check,
+        // and shorter steps are not worth more checks.
+        for(int k = 0; k < (check_each ? 4 : 12); ++k, alpha *= 0.5) {
+          Vec3 x;
+          if(slides) {
+            if(!sliding->move(v, alpha * direction[0], alpha * direction[1], x)) continue;
+          } else {
+            x = points[v] + alpha * direction;
+          }
+          if(x == refused || !(objective(x, nullptr, nullptr) < value)) continue;
+          if(slides) {
+            sliding->take(v);
+            if(check_each && !sliding->commit(v)) continue;
+          }
           step_taken = x - points[v];
           points[v] = x;
           moved = true;
           break;
         }
+        if(!moved || dot(step_taken, step_taken) < converged_step_square) break;
       }
-      if(!moved || dot(step_taken, step_taken) < converged_step_square) break;
+    };
+    descend(false);
+    if(slides && points[v] != start && !sliding->commit(v)) {
+      refused = points[v];
+      points[v] = start;
+      descend(true);
     }
     // Only where the star is valid (delta = 0: an inverted tetrahedron makes the objective
     // infinite), so that over-relaxation never works against the untangling.
@@ -421,10 +443,10 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
       for(std::uint32_t v : vertices)
         if(active[v]) batch.push_back(v);
       visited.insert(visited.end(), batch.begin(), batch.end());
-      for_each_index(batch.size(), [&](std::size_t i) { optimize_vertex(batch[i]); });
+      for_each_vertex_or_tetrahedron(batch.size(), [&](std::size_t i) { optimize_vertex(batch[i]); });
     }
     if(full) {
-      for_each_index(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
+      for_each_vertex_or_tetrahedron(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
     } else {
       for(std::uint32_t v : visited)
         for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k) quality[star[k]] = quality_of(tetrahedra[star[k]]);

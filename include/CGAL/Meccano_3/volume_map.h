@@ -10,16 +10,22 @@
 
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_for.h>
+#endif
 
 namespace CGAL {
 namespace Meccano_3 {
@@ -76,7 +82,9 @@ struct Relocation_report
 /// w_ij = -N_i.N_j / (9 V) of the tetrahedra of the `reference` positions (N_i the outward area
 /// vector of the face opposite i). These weights reproduce linear maps exactly and, on the meccano's
 /// non-obtuse Kossaczky tetrahedra, are non-negative, so the map obeys a discrete maximum principle.
-/// One sparse Cholesky factorization.
+/// The system (symmetric positive definite) is assembled row by row in parallel and solved by
+/// conjugate gradients, one coordinate per thread: on meshes of this kind, much faster than a sparse
+/// Cholesky factorization, whose fill-in grows quickly in 3D.
 inline Relocation_report harmonic_relocation(const std::vector<std::array<double, 3>>& reference,
                                              const std::vector<std::array<std::uint32_t, 4>>& tetrahedra,
                                              const std::vector<char>& fixed,
@@ -87,17 +95,24 @@ inline Relocation_report harmonic_relocation(const std::vector<std::array<double
   Relocation_report report;
   const std::size_t n = reference.size();
   std::vector<int> unknown(n, -1);
-  int count = 0;
-  for(std::size_t v = 0; v < n; ++v)
-    if(!fixed[v]) unknown[v] = count++;
-  report.free_vertices = static_cast<std::size_t>(count);
+  std::vector<std::uint32_t> free_vertex;
+  for(std::uint32_t v = 0; v < n; ++v)
+    if(!fixed[v]) {
+      unknown[v] = int(free_vertex.size());
+      free_vertex.push_back(v);
+    }
+  const Eigen::Index count = Eigen::Index(free_vertex.size());
+  report.free_vertices = free_vertex.size();
   if(count == 0) return report;
 
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(16 * tetrahedra.size());
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, 3);
+
+  // The weights of the six edges (i, j) of each tetrahedron, i < j in the order of `pair_of`.
   static const int face_vertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-  for(const auto& t : tetrahedra) {
+  static const int pair_of[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
+  std::vector<std::array<double, 6>> weight(tetrahedra.size());
+  for_each_index(tetrahedra.size(), [&](std::size_t k) {
+    const auto& t = tetrahedra[k];
+    weight[k].fill(0.);
     Vec3 area[4]; // outward area vectors of the faces
     for(int i = 0; i < 4; ++i) {
       const Vec3& a = reference[t[face_vertex[i][0]]];
@@ -105,29 +120,94 @@ inline Relocation_report harmonic_relocation(const std::vector<std::array<double
     }
     const double volume =
       dot(reference[t[1]] - reference[t[0]], cross(reference[t[2]] - reference[t[0]], reference[t[3]] - reference[t[0]])) / 6.;
-    if(!(volume > 0)) continue;
+    if(!(volume > 0)) return;
     for(int i = 0; i < 4; ++i)
-      for(int j = i + 1; j < 4; ++j) {
-        const double w = -dot(area[i], area[j]) / (9. * volume);
-        const std::uint32_t a = t[i], b = t[j];
-        for(const auto& [p, q] : {std::pair<std::uint32_t, std::uint32_t>{a, b}, {b, a}}) {
-          if(unknown[p] < 0) continue;
-          triplets.emplace_back(unknown[p], unknown[p], w);
-          if(unknown[q] >= 0) triplets.emplace_back(unknown[p], unknown[q], -w);
-          else
-            for(int k = 0; k < 3; ++k) rhs(unknown[p], k) += w * positions[q][k];
-        }
-      }
-  }
+      for(int j = i + 1; j < 4; ++j) weight[k][pair_of[i][j]] = -dot(area[i], area[j]) / (9. * volume);
+  });
+  const Vertex_stars stars(n, tetrahedra);
+  const std::vector<std::size_t>& star_begin = stars.begin;
+  const std::vector<std::uint32_t>& star = stars.star;
+  // The weights from v to its neighbours, summed over its star, in the neighbours' order.
+  auto neighbours = [&](std::uint32_t v, std::vector<std::pair<std::uint32_t, double>>& out) {
+    out.clear();
+    for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k) {
+      const auto& t = tetrahedra[star[k]];
+      int i = 0;
+      while(t[i] != v) ++i;
+      for(int j = 0; j < 4; ++j)
+        if(j != i) out.emplace_back(t[j], weight[star[k]][pair_of[i][j]]);
+    }
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::size_t m = 0;
+    for(std::size_t k = 0; k < out.size(); ++k) {
+      if(m > 0 && out[m - 1].first == out[k].first) out[m - 1].second += out[k].second;
+      else out[m++] = out[k];
+    }
+    out.resize(m);
+  };
+
+  // Row r of the system: the diagonal sum of the weights, -w to each free neighbour, and w x_q of
+  // each fixed neighbour q on the right-hand side. The system is symmetric: the rows are its columns.
+  std::vector<Eigen::Index> row_begin(std::size_t(count) + 1, 0);
+  for_each_index(free_vertex.size(), [&](std::size_t r) {
+    thread_local std::vector<std::pair<std::uint32_t, double>> row;
+    neighbours(free_vertex[r], row);
+    Eigen::Index size = 1;
+    for(const auto& [q, w] : row) size += unknown[q] >= 0;
+    row_begin[r + 1] = size;
+  });
+  for(std::size_t r = 0; r < std::size_t(count); ++r) row_begin[r + 1] += row_begin[r];
   Eigen::SparseMatrix<double> system(count, count);
-  system.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
-  if(solver.info() != Eigen::Success) {
+  system.resizeNonZeros(row_begin.back());
+  std::copy(row_begin.begin(), row_begin.end(), system.outerIndexPtr());
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, 3);
+  bool positive = true;
+  for_each_index(free_vertex.size(), [&](std::size_t r) {
+    thread_local std::vector<std::pair<std::uint32_t, double>> row;
+    neighbours(free_vertex[r], row);
+    Eigen::Index at = row_begin[r], diagonal = -1;
+    double sum = 0;
+    for(const auto& [q, w] : row) {
+      sum += w;
+      if(unknown[q] < 0) {
+        for(int k = 0; k < 3; ++k) rhs(Eigen::Index(r), k) += w * positions[q][k];
+        continue;
+      }
+      if(diagonal < 0 && unknown[q] > int(r)) {
+        diagonal = at++;
+      }
+      system.innerIndexPtr()[at] = unknown[q];
+      system.valuePtr()[at++] = -w;
+    }
+    if(diagonal < 0) diagonal = at;
+    system.innerIndexPtr()[diagonal] = int(r);
+    system.valuePtr()[diagonal] = sum;
+    if(!(sum > 0)) positive = false;
+  });
+  if(!positive) {
     report.status = Error_code::INVERTED_TETRAHEDRA;
-    report.message = "the harmonic system could not be factorized";
+    report.message = "the harmonic system is singular: a free vertex has no valid tetrahedron";
     return report;
   }
-  const Eigen::MatrixXd x = solver.solve(rhs);
+  Eigen::MatrixXd x(count, 3);
+  bool converged = true;
+  auto solve = [&](std::size_t k) {
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+    solver.setTolerance(1e-8);
+    solver.compute(system);
+    x.col(Eigen::Index(k)) = solver.solve(rhs.col(Eigen::Index(k)));
+    if(solver.info() != Eigen::Success) converged = false;
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(std::size_t(0), std::size_t(3), solve);
+#else
+  for(std::size_t k = 0; k < 3; ++k) solve(k);
+#endif
+  if(!converged) {
+    report.status = Error_code::INVERTED_TETRAHEDRA;
+    report.message = "the harmonic system could not be solved";
+    return report;
+  }
   for(std::size_t v = 0; v < n; ++v)
     if(unknown[v] >= 0) positions[v] = {x(unknown[v], 0), x(unknown[v], 1), x(unknown[v], 2)};
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

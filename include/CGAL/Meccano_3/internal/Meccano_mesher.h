@@ -47,6 +47,7 @@ struct Meccano_settings
   std::size_t max_tetrahedra = defaults::max_tetrahedra;
   int max_sweeps = defaults::max_sweeps;
   bool boundary_sliding = true;
+  int sliding_sweeps = defaults::sliding_sweeps;
   int repair_rounds = defaults::repair_rounds;
   double quality_power = 6.;  // p of the last sweeps, which raise the minimum quality
   // With the GEOMETRIC measure, which only bounds heights, the refinement and the sliding aim at this
@@ -219,9 +220,15 @@ private:
             settings_.surface_error);
         return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, sliding->freedom(), o, sliding.get());
       };
-      options.full_sweeps = 1; // one sweep over every vertex with the boundary free, then the worst only
+      // Sweeps over every vertex with the boundary sliding, then over the worst only. The full sweeps
+      // raise the mean quality: the boundary vertices spread over the surface a little more in each.
+      // One Newton step per visit there: the neighbours move again in the next sweep anyway (on the
+      // armadillo, six sweeps of one step cost what four of four do, for a higher mean).
+      options.full_sweeps = settings_.sliding_sweeps;
+      options.newton_steps = 1;
       if(settings_.boundary_sliding) r.sliding = run(options);
       options.full_sweeps = 0;
+      options.newton_steps = Untangling_options().newton_steps;
       options.power = settings_.quality_power;
       // Runs with the high power untangle what is left as long as they make progress; a bisection of
       // the inverted tetrahedra only when they make none, since it also moves the boundary.
