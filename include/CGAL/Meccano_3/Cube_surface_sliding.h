@@ -89,10 +89,10 @@ public:
   {
     using namespace internal;
     const int f = face_[v];
-    Index t = tried_[v] ? trial_[v].triangle : triangle_[v];
+    Index t = trial_[v].triangle;
     if(!tried_[v]) {
       std::array<double, 3> bary;
-      t = triangle_[v] = map_.locate(f, cube_[v], bary, t);
+      t = triangle_[v] = map_.locate(f, cube_[v], bary, triangle_[v]);
     }
     const auto& tri = map_.triangles()[t];
     const int a1 = (face_axis(f) + 1) % 3, a2 = (face_axis(f) + 2) % 3;

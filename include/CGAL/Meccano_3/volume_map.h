@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -146,7 +147,8 @@ inline Relocation_report harmonic_relocation(const std::vector<std::array<double
     out.resize(m);
   };
 
-  // Row r of the system: the diagonal sum of the weights, -w to each free neighbour, and w x_q of
+  // Row r of the system (its neighbours are gathered twice, to size and then to fill the rows, rather
+  // than kept): the diagonal sum of the weights, -w to each free neighbour, and w x_q of
   // each fixed neighbour q on the right-hand side. The system is symmetric: the rows are its columns.
   std::vector<Eigen::Index> row_begin(std::size_t(count) + 1, 0);
   for_each_index(free_vertex.size(), [&](std::size_t r) {
@@ -161,7 +163,7 @@ inline Relocation_report harmonic_relocation(const std::vector<std::array<double
   system.resizeNonZeros(row_begin.back());
   std::copy(row_begin.begin(), row_begin.end(), system.outerIndexPtr());
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, 3);
-  bool positive = true;
+  std::atomic<bool> positive{true}; // written by the rows' threads
   for_each_index(free_vertex.size(), [&](std::size_t r) {
     thread_local std::vector<std::pair<std::uint32_t, double>> row;
     neighbours(free_vertex[r], row);
@@ -190,7 +192,7 @@ inline Relocation_report harmonic_relocation(const std::vector<std::array<double
     return report;
   }
   Eigen::MatrixXd x(count, 3);
-  bool converged = true;
+  std::atomic<bool> converged{true};
   auto solve = [&](std::size_t k) {
     Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
     solver.setTolerance(1e-8);
