@@ -133,7 +133,7 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
       ones visit only the vertices of the worst tetrahedra); each raises the mean quality a little, for
       about 0.3 s per 500,000 tetrahedra on two cores}
     \cgalParamType{`int`}
-    \cgalParamDefault{6}
+    \cgalParamDefault{5}
   \cgalParamNEnd
   \cgalParamNBegin{repair_rounds}
     \cgalParamDescription{how many times the tetrahedra still inverted, when the optimizer makes no more

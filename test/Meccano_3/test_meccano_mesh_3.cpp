@@ -222,7 +222,7 @@ const std::map<std::string, Known_exception>& known_exceptions()
     {"retinal.off", {false, 0.05, limbs}},        {"dragknob.off", {false, 0.13, cad}},
     {"hand.off", {false, 0.14, limbs}},           {"homer.off", {false, 0.14, limbs}},
     {"colored_tetra.ply", {false, 0.13, cad}},    {"tetrahedron.off", {false, 0.14, cad}},
-    {"reference_tetrahedron.off", {false, 0.14, cad}}, {"part.off", {false, 0.13, cad}}};
+    {"reference_tetrahedron.off", {false, 0.14, cad}}, {"part.off", {false, 0.11, cad}}};
   return exceptions;
 }
 

@@ -199,7 +199,15 @@ private:
       const double length = norm(ft.normal);
       if(!(length > 0)) return false;
       ft.normal = (1. / length) * ft.normal;
-      ft.area = face_orient(ft.face, ft.cube[0], ft.cube[1], ft.cube[2]);
+      const double area = face_orient(ft.face, ft.cube[0], ft.cube[1], ft.cube[2]);
+      // The barycentric coordinates b0 = orient(p, c1, c2) / area and b1 = orient(p, c2, c0) / area,
+      // affine in the face's coordinates (u, w) of p - c0: relative to a corner, since the triangles
+      // are so small that absolute coordinates would cancel.
+      const int u = (face_axis(ft.face) + 1) % 3, w = (face_axis(ft.face) + 2) % 3;
+      for(int i = 0; i < 2; ++i) {
+        const Point &q = ft.cube[(i + 1) % 3], &r = ft.cube[(i + 2) % 3];
+        ft.barycentric[i] = {i == 0 ? 1. : 0., (q[w] - r[w]) / area, (r[u] - q[u]) / area};
+      }
     }
     // The error at a cube point given by its barycentric coordinates b in a triangle of the fan.
     auto close = [&](const Fan_triangle& ft, const Point& surface_point, const std::array<double, 3>& b) {
@@ -221,11 +229,13 @@ private:
           if(std::find(measured.begin(), measured.end(), other) != measured.end()) continue;
           measured.push_back(other);
         }
+        // The walk starts at v's end when the edge has one: the hint's triangle holds it.
+        const int from = ft.vertex[(j + 1) % 3] == v ? (j + 1) % 3 : j, to = from == j ? (j + 1) % 3 : j;
         bool ok = true;
-        map_.for_each_crossing(ft.face, ft.cube[j], ft.cube[(j + 1) % 3], face_hint[ft.face], [&](const Point& p, double s) {
+        map_.for_each_crossing(ft.face, ft.cube[from], ft.cube[to], face_hint[ft.face], [&](const Point& p, double s) {
           std::array<double, 3> b{0., 0., 0.};
-          b[j] = 1. - s;
-          b[(j + 1) % 3] = s;
+          b[from] = 1. - s;
+          b[to] = s;
           ok = ok && close(ft, p, b);
         });
         if(!ok) return false;
@@ -245,15 +255,19 @@ private:
       }
       if(!on_face) continue;
       bool ok = true;
-      map_.for_each_vertex_in_box(f, low, high, c, face_hint[f], [&](Index w) {
-        const Point& p = map_.cube_points()[w];
+      const int u = (face_axis(f) + 1) % 3, w = (face_axis(f) + 2) % 3;
+      map_.for_each_vertex_in_box(f, low, high, c, face_hint[f], [&](Index m) {
+        const Point& p = map_.cube_points()[m];
         for(const Fan_triangle& ft : fan) {
           if(!ok) return;
           if(ft.face != f) continue;
-          const double b0 = face_orient(f, p, ft.cube[1], ft.cube[2]) / ft.area,
-                       b1 = face_orient(f, ft.cube[0], p, ft.cube[2]) / ft.area;
+          const auto &k0 = ft.barycentric[0], &k1 = ft.barycentric[1];
+          const double du = p[u] - ft.cube[0][u], dw = p[w] - ft.cube[0][w];
+          const double b0 = k0[0] + k0[1] * du + k0[2] * dw, b1 = k1[0] + k1[1] * du + k1[2] * dw;
           const double b2 = 1. - b0 - b1;
-          if(b0 >= 0 && b1 >= 0 && b2 >= 0) ok = close(ft, map_.surface_points()[w], {b0, b1, b2});
+          // Rounding may put a vertex on an edge of the fan just outside both its triangles.
+          const double inside = -1e-12;
+          if(b0 >= inside && b1 >= inside && b2 >= inside) ok = close(ft, map_.surface_points()[m], {b0, b1, b2});
         }
       });
       if(!ok) return false;
@@ -268,7 +282,7 @@ private:
     std::array<std::uint32_t, 3> vertex;
     Point cube[3], position[3];
     internal::Vec3 normal;
-    double area; // twice the signed area in the face's coordinates
+    std::array<double, 3> barycentric[2]; // b0 and b1 of a cube point: constant, u and w coefficients
   };
 
   static int on_sides(const Point& c)

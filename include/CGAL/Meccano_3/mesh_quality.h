@@ -9,11 +9,17 @@
 #define CGAL_MECCANO_3_MESH_QUALITY_H
 
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
+#include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Random.h>
+#include <CGAL/spatial_sort.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -239,10 +245,39 @@ Boundary_check check_boundary(std::size_t number_of_points, const TetrahedronRan
   return internal::check_boundary(number_of_points, tetrahedra, internal::sorted_face_uses(tetrahedra));
 }
 
+namespace internal {
+
+// The largest distance from `samples` to `tm`. The samples are sorted along a space-filling curve
+// so that each query starts from the answer to the one before, and the queries run over fixed blocks
+// in parallel, each block's walk starting afresh: the same figure with any number of threads.
+template <class Point, class TriangleMesh>
+double max_distance_to_mesh(std::vector<Point> samples, const TriangleMesh& tm)
+{
+  CGAL::spatial_sort(samples.begin(), samples.end());
+  using K = typename Kernel_traits<Point>::Kernel;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>>>;
+  Tree tree(faces(tm).first, faces(tm).second, tm);
+  tree.build();
+  tree.accelerate_distance_queries(); // built now, not lazily by the first query of some thread
+  const std::size_t block = 1024, blocks = (samples.size() + block - 1) / block;
+  std::vector<double> largest(blocks, 0.);
+  for_each_index(blocks, [&](std::size_t b) {
+    Point hint = tree.closest_point(samples[b * block]);
+    for(std::size_t i = b * block; i < std::min(samples.size(), (b + 1) * block); ++i) {
+      hint = tree.closest_point(samples[i], hint);
+      largest[b] = std::max(largest[b], CGAL::to_double(CGAL::squared_distance(hint, samples[i])));
+    }
+  }, true, 1);
+  return std::sqrt(blocks ? *std::max_element(largest.begin(), largest.end()) : 0.);
+}
+
+} // namespace internal
+
 /// \ingroup PkgMeccano3Ref
 /// The two-sided approximate Hausdorff distance between the triangles (indices into `points`) and
-/// `surface`, with `PMP::approximate_Hausdorff_distance()`: about `samples` points are drawn on each
-/// side (with a fixed seed, so the figure is reproducible) besides the vertices and edges.
+/// `surface`, sampled as `PMP::approximate_Hausdorff_distance()` does: about `samples` points are
+/// drawn on each side (with a fixed seed, so the figure is reproducible) besides the vertices and
+/// edges. The distances are computed in parallel when TBB is linked.
 template <class PointRange, class TriangleRange, class TriangleMesh>
 double two_sided_Hausdorff_distance(const PointRange& points, const TriangleRange& triangles,
                                     const TriangleMesh& surface, std::size_t samples = 100000)
@@ -268,20 +303,22 @@ double two_sided_Hausdorff_distance(const PointRange& points, const TriangleRang
   }
   TriangleMesh boundary;
   PMP::polygon_soup_to_polygon_mesh(pts, tris, boundary);
-  auto sampling = [samples](const TriangleMesh& tm) {
-    return CGAL::parameters::number_of_points_per_area_unit(double(samples) / PMP::area(tm))
-      .random_seed(1);
-  };
   // CGAL 5.5 samples inside each face with the default generator, whatever the seed given: it is
   // seeded before each side, so that the same meshes always give the same figure, and given back
   // to the caller as it was.
+  auto sample = [samples](const TriangleMesh& tm) {
+    std::vector<Point> drawn;
+    CGAL::get_default_random() = CGAL::Random(1);
+    PMP::sample_triangle_mesh(tm, std::back_inserter(drawn),
+                              CGAL::parameters::number_of_points_per_area_unit(double(samples) / PMP::area(tm))
+                                .random_seed(1));
+    return drawn;
+  };
   const CGAL::Random callers = CGAL::get_default_random();
-  CGAL::get_default_random() = CGAL::Random(1);
-  const double from_boundary = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(boundary, surface, sampling(boundary));
-  CGAL::get_default_random() = CGAL::Random(1);
-  const double from_surface = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(surface, boundary, sampling(surface));
+  const std::vector<Point> on_boundary = sample(boundary), on_surface = sample(surface);
   CGAL::get_default_random() = callers;
-  return (std::max)(from_boundary, from_surface);
+  return (std::max)(internal::max_distance_to_mesh(on_boundary, surface),
+                    internal::max_distance_to_mesh(on_surface, boundary));
 }
 
 } // namespace Meccano_3

@@ -75,7 +75,7 @@ constexpr double relative_tolerance = 0.001; ///< of the input's bounding-box di
 constexpr int max_level = 150;
 constexpr std::size_t max_tetrahedra = 50000000;
 constexpr int max_sweeps = 100;
-constexpr int sliding_sweeps = 6;
+constexpr int sliding_sweeps = 5;
 constexpr int repair_rounds = 1;
 } // namespace defaults
 

@@ -12,7 +12,6 @@
 #include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -221,7 +220,7 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
   }
 
   const std::vector<Polygon> as_read = polygons;
-  d.orientable = PMP::orient_polygon_soup(points, polygons);
+  d.orientable = internal::orient_manifold_polygon_soup(polygons);
   if(!d.orientable) {
     internal::describe_diagnosis(d);
     return d;

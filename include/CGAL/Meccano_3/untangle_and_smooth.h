@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -43,9 +44,11 @@ struct Untangling_options
   /// In the full sweeps but the last, a free vertex with a valid star goes this many times its step
   /// from where it was (successive over-relaxation) when its star's objective stays below the
   /// starting one: smoothing a valid mesh from a whole distortion then converges in fewer sweeps (the
-  /// last full sweep relaxes what was overshot). 1: off. `meccano_mesh_3()` leaves it off: on the
-  /// armadillo 1.5 with a fourth full sweep raises the mean quality by 0.009, but on some hard
-  /// models (tripod, beam) that other path ends in tangles that the later sweeps keep.
+  /// last full sweep relaxes what was overshot). 1: off. `meccano_mesh_3()` leaves it off with the
+  /// boundary fixed (on the armadillo 1.5 with a fourth full sweep raises the mean quality by 0.009,
+  /// but on some hard models, tripod and beam, that other path ends in tangles that the later sweeps
+  /// keep) and sets it to 1.4 in the sliding's full sweeps, where the mesh is valid: five sweeps then
+  /// reach a higher mean than six without.
   double over_relaxation = 1.;
   double active_quality = 0.3;
   int newton_steps = 4;         ///< Newton iterations per vertex and sweep
@@ -96,67 +99,150 @@ inline double power(double x, double p)
   return result;
 }
 
-// The objective of one tetrahedron (a, b, c, x) in x, positively oriented when valid:
-// eta = |S|^2 / (3 h(sigma)^(2/3)), S = A W^-1, with its gradient and Hessian in x.
-// For the equilateral reference W, |S|^2 = |b - a|^2 + |2c - a - b|^2 / 3 + 3/2 |x - g|^2 (g the centroid
-// of abc) and sigma = sqrt(2) ((b - a) x (c - a)).(x - a): both simple in x.
-struct Tetrahedron_term
+// x^(-1/3) for a positive normal x without a division: a first guess from the bits (within 3.5%),
+// then four Newton steps (within 1e-15).
+inline double inverse_cube_root(double x)
 {
-  Vec3 g, s;     // the face centroid, the gradient of sigma
-  double c0, s0; // the constant part of |S|^2, sigma at x = g
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = 0x553EF00000000000ull - bits / 3;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  const double third_x = x / 3.;
+  for(int i = 0; i < 4; ++i) y *= 4. / 3. - third_x * (y * y * y);
+  return y;
+}
 
-  Tetrahedron_term(const Vec3& a, const Vec3& b, const Vec3& c)
+// The objective over the star of a vertex x, one term per tetrahedron (a, b, c, x) positively
+// oriented when valid: eta = |S|^2 / (3 h(sigma)^(2/3)), S = A W^-1, with its gradient and Hessian in x.
+// For the equilateral reference W, |S|^2 = |b - a|^2 + |2c - a - b|^2 / 3 + 3/2 |x - g|^2 (g the centroid
+// of abc) and sigma = sqrt(2) ((b - a) x (c - a)).(x - a): both simple in x. The terms are stored by
+// component and evaluated in loops without branches, so that the terms' roots overlap in the pipeline.
+class Star_objective
+{
+public:
+  void clear() { n_ = 0; }
+  std::size_t size() const { return n_; }
+  // A term, from the face (a, b, c) opposite the vertex.
+  void add(const Vec3& a, const Vec3& b, const Vec3& c)
   {
-    g = (1. / 3.) * (a + b + c);
-    const Vec3 n = cross(b - a, c - a);
-    s = std::sqrt(2.) * n;
-    s0 = dot(s, g - a);
+    if(n_ == g_[0].size())
+      for(auto* v : {&g_[0], &g_[1], &g_[2], &s_[0], &s_[1], &s_[2], &c0_, &s0_, &F_, &h_, &h1_, &h2_}) v->resize(2 * n_ + 16);
+    const Vec3 g = (1. / 3.) * (a + b + c);
+    const Vec3 s = std::sqrt(2.) * cross(b - a, c - a);
     const Vec3 ab = b - a, m = 2. * c - a - b;
-    c0 = dot(ab, ab) + dot(m, m) / 3.;
-  }
-  double sigma(const Vec3& x) const { return s0 + dot(s, x - g); }
-
-  // Value; adds p-weighted gradient and Hessian when asked.
-  double evaluate(const Vec3& x, double delta, double p, Vec3* gradient, double (*hessian)[3]) const
-  {
-    const Vec3 d = x - g;
-    const double F = c0 + 1.5 * dot(d, d);
-    const double sg = s0 + dot(s, d);
-    // h(sigma) and its derivatives; h = sigma when delta = 0 (a valid star, the common case).
-    double h = sg, h1 = 1., h2 = 0.;
-    if(delta != 0.) {
-      const double r = std::sqrt(sg * sg + 4. * delta * delta);
-      h = sg > 0 ? 0.5 * (sg + r) : 2. * delta * delta / (r - sg); // no cancellation
-      h1 = 0.5 * (1. + sg / r);
-      h2 = 2. * delta * delta / (r * r * r);
-    }
-    if(!(h > 0)) return std::numeric_limits<double>::infinity();
-    const double h13 = cube_root(h), inverse_h23 = 1. / (h13 * h13);
-    const double eta = F * inverse_h23 / 3.; // F / D with D = 3 h^(2/3)
-    const double value = p == 1. ? eta : power(eta, p);
-    if(!gradient) return value;
-    const double inverse_h13 = h13 * inverse_h23, inverse_D = inverse_h23 / 3.;
-    const double dD = 2. * h1 * inverse_h13;                                   // times s
-    const double ddD = 2. * inverse_h13 * (h2 - h1 * h1 * inverse_h13 * inverse_h23 / 3.); // times s s^T
-    // grad eta = 3 d / D - F dD s / D^2
-    const double a1 = inverse_h23, a2 = -F * dD * inverse_D * inverse_D;
-    const Vec3 ge = a1 * d + a2 * s;
-    // hess eta = 3 I / D - 3 (d s^T + s d^T) dD / D^2 + (2 F dD^2 / D^3 - F ddD / D^2) s s^T
-    const double b1 = -3. * dD * inverse_D * inverse_D;
-    const double b2 = F * inverse_D * inverse_D * (2. * dD * dD * inverse_D - ddD);
-    const double w = p == 1. ? 1. : p * value / eta;
-    const double w2 = p == 1. ? 0. : (p - 1.) * w / eta;
     for(int i = 0; i < 3; ++i) {
-      (*gradient)[i] += w * ge[i];
-      for(int j = i; j < 3; ++j) {
-        const double hij = w * ((i == j ? a1 : 0.) + b1 * (d[i] * s[j] + s[i] * d[j]) + b2 * s[i] * s[j]) +
-                           w2 * ge[i] * ge[j];
-        hessian[i][j] += hij;
-        if(j != i) hessian[j][i] += hij;
+      g_[i][n_] = g[i];
+      s_[i][n_] = s[i];
+    }
+    s0_[n_] = dot(s, g - a);
+    c0_[n_] = dot(ab, ab) + dot(m, m) / 3.;
+    ++n_;
+  }
+  double sigma(std::size_t k, const Vec3& x) const
+  {
+    return s0_[k] + s_[0][k] * (x[0] - g_[0][k]) + s_[1][k] * (x[1] - g_[1][k]) + s_[2][k] * (x[2] - g_[2][k]);
+  }
+
+  // The value at x; with `gradient`, adds the gradient and the Hessian there too.
+  double operator()(const Vec3& x, double delta, double p, Vec3* gradient = nullptr, double (*hessian)[3] = nullptr)
+  {
+    if(!modified_determinants(x, delta, gradient != nullptr)) return std::numeric_limits<double>::infinity();
+    Vec3 unused;
+    Vec3& g = gradient ? *gradient : unused;
+    if(p == 1.) return gradient ? sum<true, true>(x, p, g, hessian) : sum<true, false>(x, p, g, hessian);
+    return gradient ? sum<false, true>(x, p, g, hessian) : sum<false, false>(x, p, g, hessian);
+  }
+
+private:
+  // |S|^2 and h(sigma) of every term (and h', h'' when asked); false when an h is not positive.
+  bool modified_determinants(const Vec3& x, double delta, bool derivatives)
+  {
+    double h_low = INFINITY, h_high = 0;
+    for(std::size_t k = 0; k < n_; ++k) {
+      const double dx = x[0] - g_[0][k], dy = x[1] - g_[1][k], dz = x[2] - g_[2][k];
+      F_[k] = c0_[k] + 1.5 * (dx * dx + dy * dy + dz * dz);
+      h_[k] = s0_[k] + s_[0][k] * dx + s_[1][k] * dy + s_[2][k] * dz;
+    }
+    // h(sigma) = sigma when delta = 0 (a valid star, the common case).
+    if(delta != 0.) {
+      const double dd = 4. * delta * delta;
+      for(std::size_t k = 0; k < n_; ++k) {
+        const double sg = h_[k], r = std::sqrt(sg * sg + dd);
+        h_[k] = sg > 0 ? 0.5 * (sg + r) : 0.5 * dd / (r - sg); // no cancellation
+        if(derivatives) {
+          h1_[k] = 0.5 * (1. + sg / r);
+          h2_[k] = 0.5 * dd / (r * r * r);
+        }
       }
+    } else if(derivatives) {
+      std::fill(h1_.begin(), h1_.begin() + n_, 1.);
+      std::fill(h2_.begin(), h2_.begin() + n_, 0.);
+    }
+    for(std::size_t k = 0; k < n_; ++k) {
+      h_low = std::min(h_low, h_[k]);
+      h_high = std::max(h_high, h_[k]);
+    }
+    in_range_ = h_low > 1e-300 && h_high < 1e300; // of inverse_cube_root()
+    return h_low > 0;
+  }
+
+  template <bool unit_power, bool derivatives>
+  double sum(const Vec3& x, double p, Vec3& gradient, double (*hessian)[3]) const
+  {
+    double value = 0, g0 = 0, g1 = 0, g2 = 0, H00 = 0, H01 = 0, H02 = 0, H11 = 0, H12 = 0, H22 = 0;
+    for(std::size_t k = 0; k < n_; ++k) {
+      const double r = in_range_ ? inverse_cube_root(h_[k]) : 1. / std::cbrt(h_[k]), inverse_h23 = r * r, F = F_[k];
+      const double eta = F * inverse_h23 / 3.; // F / D with D = 3 h^(2/3)
+      const double term = unit_power ? eta : power(eta, p);
+      value += term;
+      if(!derivatives) continue;
+      const double d[3] = {x[0] - g_[0][k], x[1] - g_[1][k], x[2] - g_[2][k]};
+      const double s[3] = {s_[0][k], s_[1][k], s_[2][k]};
+      const double h1 = h1_[k], h2 = h2_[k], inverse_h = inverse_h23 * r, inverse_D = inverse_h23 / 3.;
+      const double dD = 2. * h1 * r;                                   // times s
+      const double ddD = 2. * r * (h2 - h1 * h1 * inverse_h / 3.);     // times s s^T
+      // grad eta = 3 d / D - F dD s / D^2
+      const double a1 = inverse_h23, a2 = -F * dD * inverse_D * inverse_D;
+      const double ge[3] = {a1 * d[0] + a2 * s[0], a1 * d[1] + a2 * s[1], a1 * d[2] + a2 * s[2]};
+      // hess eta = 3 I / D - 3 (d s^T + s d^T) dD / D^2 + (2 F dD^2 / D^3 - F ddD / D^2) s s^T
+      const double b1 = -3. * dD * inverse_D * inverse_D;
+      const double b2 = F * inverse_D * inverse_D * (2. * dD * dD * inverse_D - ddD);
+      const double w = unit_power ? 1. : p * term / eta;
+      const double w2 = unit_power ? 0. : (p - 1.) * w / eta;
+      auto entry = [&](int i, int j) {
+        return w * ((i == j ? a1 : 0.) + b1 * (d[i] * s[j] + s[i] * d[j]) + b2 * s[i] * s[j]) + w2 * ge[i] * ge[j];
+      };
+      g0 += w * ge[0];
+      g1 += w * ge[1];
+      g2 += w * ge[2];
+      H00 += entry(0, 0);
+      H01 += entry(0, 1);
+      H02 += entry(0, 2);
+      H11 += entry(1, 1);
+      H12 += entry(1, 2);
+      H22 += entry(2, 2);
+    }
+    if(derivatives) {
+      gradient = {gradient[0] + g0, gradient[1] + g1, gradient[2] + g2};
+      hessian[0][0] += H00;
+      hessian[0][1] += H01;
+      hessian[0][2] += H02;
+      hessian[1][0] += H01;
+      hessian[1][1] += H11;
+      hessian[1][2] += H12;
+      hessian[2][0] += H02;
+      hessian[2][1] += H12;
+      hessian[2][2] += H22;
     }
     return value;
   }
+
+  std::size_t n_ = 0;
+  bool in_range_ = true;
+  std::array<std::vector<double>, 3> g_, s_; // the face centroid, the gradient of sigma
+  std::vector<double> c0_, s0_;              // the constant part of |S|^2, sigma at x = g
+  std::vector<double> F_, h_, h1_, h2_;      // at the point evaluated
 };
 
 // Solves the symmetric 3x3 (or 2x2 when n = 2) system H d = -g, shifting H until it is positive
@@ -265,14 +351,31 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   // visited vertices change), and its summary, summed in a fixed order.
   std::vector<double> quality(tetrahedra.size());
   for_each_vertex_or_tetrahedron(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
+  // Over blocks of a fixed size in parallel, then over the blocks in order: the same sum with any
+  // number of threads.
+  const std::size_t block = 1024, blocks = (tetrahedra.size() + block - 1) / block;
+  std::vector<std::size_t> block_inverted(blocks);
+  std::vector<double> block_min(blocks), block_sum(blocks);
   auto measure = [&](std::size_t& inverted, double& min_q, double& mean_q) {
+    for_each_index(blocks, [&](std::size_t i) {
+      std::size_t count = 0;
+      double low = INFINITY, sum = 0;
+      for(std::size_t t = i * block; t < std::min(tetrahedra.size(), (i + 1) * block); ++t) {
+        count += !(quality[t] > 0);
+        low = std::min(low, quality[t]);
+        sum += quality[t];
+      }
+      block_inverted[i] = count;
+      block_min[i] = low;
+      block_sum[i] = sum;
+    }, options.parallel, 1);
     inverted = 0;
     min_q = INFINITY;
     double sum = 0;
-    for(double q : quality) {
-      inverted += !(q > 0);
-      min_q = std::min(min_q, q);
-      sum += q;
+    for(std::size_t i = 0; i < blocks; ++i) {
+      inverted += block_inverted[i];
+      min_q = std::min(min_q, block_min[i]);
+      sum += block_sum[i];
     }
     mean_q = tetrahedra.empty() ? 0. : sum / double(tetrahedra.size());
   };
@@ -322,15 +425,15 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
     const std::size_t b = star_begin[v], e = star_begin[v + 1];
     if(b == e) return;
     // Terms of the star with v last; delta from the star's sigmas.
-    thread_local std::vector<Tetrahedron_term> terms;
+    thread_local Star_objective terms;
     terms.clear();
     double sigma_min = INFINITY, sigma_abs = 0;
     for(std::size_t k = b; k < e; ++k) {
       const auto& t = tetrahedra[star[k]];
       int at = 0;
       while(t[at] != v) ++at;
-      terms.emplace_back(points[t[last[at][0]]], points[t[last[at][1]]], points[t[last[at][2]]]);
-      const double sg = terms.back().sigma(points[v]);
+      terms.add(points[t[last[at][0]]], points[t[last[at][1]]], points[t[last[at][2]]]);
+      const double sg = terms.sigma(k - b, points[v]);
       sigma_min = std::min(sigma_min, sg);
       sigma_abs += std::abs(sg);
     }
@@ -343,9 +446,7 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
         *g = {0., 0., 0.};
         for(int i = 0; i < 3; ++i) H[i][0] = H[i][1] = H[i][2] = 0.;
       }
-      double sum = 0;
-      for(std::size_t k = 0; k < e - b; ++k) sum += terms[k].evaluate(x, delta, p, g, H);
-      return sum;
+      return terms(x, delta, p, g, H);
     };
     const bool slides = freedom[v] == Vertex_freedom::SLIDING;
     const Vec3 start = points[v];
@@ -426,15 +527,17 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   std::size_t inverted = report.inverted_before;
   int stalled = 0;
   std::vector<char> active(n, 1);
-  std::vector<std::uint32_t> batch, visited;
+  std::vector<std::uint32_t> batch, visited, touched;
+  std::vector<int> tetrahedron_stamp(tetrahedra.size(), 0);
+  int stamp = 0;
   for(report.sweeps = 0; report.sweeps < options.max_sweeps;) {
     const bool full = report.sweeps < options.full_sweeps;
-    if(!full) {
-      std::fill(active.begin(), active.end(), 0);
-      for(std::size_t t = 0; t < tetrahedra.size(); ++t)
-        if(quality[t] < options.active_quality)
-          for(std::uint32_t v : tetrahedra[t]) active[v] = 1;
-    }
+    if(!full)
+      for_each_vertex_or_tetrahedron(n, [&](std::size_t v) {
+        active[v] = 0;
+        for(std::size_t k = star_begin[v]; k < star_begin[v + 1] && !active[v]; ++k)
+          active[v] = quality[star[k]] < options.active_quality;
+      });
     omega = report.sweeps + 1 < options.full_sweeps ? options.over_relaxation : 1.;
     ++report.sweeps;
     visited.clear();
@@ -448,8 +551,16 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
     if(full) {
       for_each_vertex_or_tetrahedron(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
     } else {
+      // The stars of the visited vertices, each tetrahedron once.
+      touched.clear();
+      ++stamp;
       for(std::uint32_t v : visited)
-        for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k) quality[star[k]] = quality_of(tetrahedra[star[k]]);
+        for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
+          if(tetrahedron_stamp[star[k]] != stamp) {
+            tetrahedron_stamp[star[k]] = stamp;
+            touched.push_back(star[k]);
+          }
+      for_each_vertex_or_tetrahedron(touched.size(), [&](std::size_t i) { quality[touched[i]] = quality_of(tetrahedra[touched[i]]); });
     }
     const double previous_min = min_q, previous_mean = mean_q;
     const std::size_t previous_inverted = inverted;

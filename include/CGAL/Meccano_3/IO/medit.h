@@ -9,7 +9,9 @@
 
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 
-#include <iomanip>
+#include <CGAL/number_utils.h>
+
+#include <charconv>
 #include <istream>
 #include <limits>
 #include <ostream>
@@ -19,24 +21,63 @@ namespace CGAL {
 namespace Meccano_3 {
 namespace IO {
 
+namespace internal {
+
+// Text written in large blocks, numbers formatted by std::to_chars: several times faster than the
+// stream's formatting, and a double's text is the shortest that reads back as the same double.
+class Text_writer
+{
+public:
+  explicit Text_writer(std::ostream& os) : os_(os) {}
+  ~Text_writer() { flush(); }
+  template <class Number>
+  Text_writer& operator<<(Number x)
+  {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, x).ptr;
+    buffer_.append(text, end);
+    if(buffer_.size() > (1 << 20)) flush();
+    return *this;
+  }
+  Text_writer& operator<<(const char* text)
+  {
+    buffer_ += text;
+    return *this;
+  }
+  void flush()
+  {
+    os_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    buffer_.clear();
+  }
+
+private:
+  std::ostream& os_;
+  std::string buffer_;
+};
+
+} // namespace internal
+
 /// \ingroup PkgMeccano3IO
-/// Writes `soup` in Medit's ASCII format, with every coordinate to full double precision.
+/// Writes `soup` in Medit's ASCII format, every coordinate with the shortest text that reads back
+/// as the same double.
 template <class Point>
 bool write_medit(std::ostream& os, const Tetrahedron_soup<Point>& soup)
 {
-  os << "MeshVersionFormatted 1\nDimension 3\nVertices\n" << soup.points.size() << "\n";
-  os << std::setprecision(17);
-  for(const Point& p : soup.points) os << p.x() << " " << p.y() << " " << p.z() << " 0\n";
-  os << "Triangles\n" << soup.boundary_triangles.size() << "\n";
-  for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
-    const auto& t = soup.boundary_triangles[i];
-    os << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " "
-       << (i < soup.boundary_patches.size() ? soup.boundary_patches[i] : 0) << "\n";
+  {
+    internal::Text_writer out(os);
+    out << "MeshVersionFormatted 1\nDimension 3\nVertices\n" << soup.points.size() << "\n";
+    for(const Point& p : soup.points)
+      out << CGAL::to_double(p.x()) << " " << CGAL::to_double(p.y()) << " " << CGAL::to_double(p.z()) << " 0\n";
+    out << "Triangles\n" << soup.boundary_triangles.size() << "\n";
+    for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
+      const auto& t = soup.boundary_triangles[i];
+      out << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " "
+          << (i < soup.boundary_patches.size() ? soup.boundary_patches[i] : 0) << "\n";
+    }
+    out << "Tetrahedra\n" << soup.tetrahedra.size() << "\n";
+    for(const auto& t : soup.tetrahedra) out << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << t[3] + 1 << " 1\n";
+    out << "End\n";
   }
-  os << "Tetrahedra\n" << soup.tetrahedra.size() << "\n";
-  for(const auto& t : soup.tetrahedra)
-    os << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << t[3] + 1 << " 1\n";
-  os << "End\n";
   return bool(os);
 }
 

@@ -50,6 +50,7 @@ struct Meccano_settings
   int sliding_sweeps = defaults::sliding_sweeps;
   int repair_rounds = defaults::repair_rounds;
   double quality_power = 6.;  // p of the last sweeps, which raise the minimum quality
+  double sliding_over_relaxation = 1.4; // of the inner vertices in the sliding's full sweeps
   // With the GEOMETRIC measure, which only bounds heights, the refinement and the sliding aim at this
   // fraction of the tolerance (the PARAMETRIC one bounds the Hausdorff distance itself).
   double geometric_margin = 0.85;
@@ -223,12 +224,15 @@ private:
       // Sweeps over every vertex with the boundary sliding, then over the worst only. The full sweeps
       // raise the mean quality: the boundary vertices spread over the surface a little more in each.
       // One Newton step per visit there: the neighbours move again in the next sweep anyway (on the
-      // armadillo, six sweeps of one step cost what four of four do, for a higher mean).
+      // armadillo, six sweeps of one step cost what four of four do, for a higher mean). The inner
+      // vertices follow the boundary faster over-relaxed: five sweeps so reach what six did without.
       options.full_sweeps = settings_.sliding_sweeps;
       options.newton_steps = 1;
+      options.over_relaxation = settings_.sliding_over_relaxation;
       if(settings_.boundary_sliding) r.sliding = run(options);
       options.full_sweeps = 0;
       options.newton_steps = Untangling_options().newton_steps;
+      options.over_relaxation = 1.;
       options.power = settings_.quality_power;
       // Runs with the high power untangle what is left as long as they make progress; a bisection of
       // the inverted tetrahedra only when they make none, since it also moves the boundary.

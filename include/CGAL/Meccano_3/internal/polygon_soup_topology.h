@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -77,6 +78,70 @@ Polygon_soup_topology polygon_soup_topology(std::size_t n_points, const PolygonR
   for(std::uint32_t v = 0; v < n_points; ++v)
     if(fan_of_vertex[v] != UINT32_MAX && parts.find(v) == v) ++result.components;
   return result;
+}
+
+// Orients the polygons of a soup whose edges and vertices are manifold consistently, each connected
+// part as its first polygon is (a polygon turned keeps its first vertex): a walk across the edges.
+// Returns false when a part is not orientable. Much faster than PMP::orient_polygon_soup(), which
+// also splits non-manifold vertices, refused here before.
+template <class PolygonRange>
+bool orient_manifold_polygon_soup(PolygonRange& polygons)
+{
+  // Each use of an edge (a < b) by a polygon, and whether the polygon runs from a to b.
+  struct Edge_use { std::uint32_t a, b, polygon; bool forward; };
+  std::vector<Edge_use> uses;
+  for(std::uint32_t p = 0; p < polygons.size(); ++p) {
+    const std::size_t n = polygons[p].size();
+    for(std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t u = static_cast<std::uint32_t>(polygons[p][i]);
+      const std::uint32_t v = static_cast<std::uint32_t>(polygons[p][(i + 1) % n]);
+      uses.push_back({std::min(u, v), std::max(u, v), p, u < v});
+    }
+  }
+  std::sort(uses.begin(), uses.end(), [](const Edge_use& x, const Edge_use& y) {
+    return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : x.polygon < y.polygon);
+  });
+  // The polygons across each edge of a polygon, and whether the two run the same way along it.
+  std::vector<std::size_t> begin(polygons.size() + 1, 0);
+  for(std::size_t i = 0; i + 1 < uses.size(); ++i)
+    if(uses[i].a == uses[i + 1].a && uses[i].b == uses[i + 1].b) {
+      ++begin[uses[i].polygon + 1];
+      ++begin[uses[i + 1].polygon + 1];
+    }
+  for(std::size_t p = 0; p < polygons.size(); ++p) begin[p + 1] += begin[p];
+  std::vector<std::pair<std::uint32_t, bool>> across(begin.back());
+  std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+  for(std::size_t i = 0; i + 1 < uses.size(); ++i)
+    if(uses[i].a == uses[i + 1].a && uses[i].b == uses[i + 1].b) {
+      const bool same = uses[i].forward == uses[i + 1].forward;
+      across[fill[uses[i].polygon]++] = {uses[i + 1].polygon, same};
+      across[fill[uses[i + 1].polygon]++] = {uses[i].polygon, same};
+    }
+  // flip[p]: 0 kept, 1 turned, -1 not reached yet.
+  std::vector<signed char> flip(polygons.size(), -1);
+  std::vector<std::uint32_t> stack;
+  for(std::uint32_t seed = 0; seed < polygons.size(); ++seed) {
+    if(flip[seed] >= 0) continue;
+    flip[seed] = 0;
+    stack.push_back(seed);
+    while(!stack.empty()) {
+      const std::uint32_t p = stack.back();
+      stack.pop_back();
+      for(std::size_t k = begin[p]; k < begin[p + 1]; ++k) {
+        const auto [q, same] = across[k];
+        const signed char wanted = static_cast<signed char>(flip[p] ^ (same ? 1 : 0));
+        if(flip[q] < 0) {
+          flip[q] = wanted;
+          stack.push_back(q);
+        } else if(flip[q] != wanted) {
+          return false;
+        }
+      }
+    }
+  }
+  for(std::size_t p = 0; p < polygons.size(); ++p)
+    if(flip[p] == 1) std::reverse(polygons[p].begin() + 1, polygons[p].end());
+  return true;
 }
 
 } // namespace internal
