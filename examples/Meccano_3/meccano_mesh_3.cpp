@@ -21,6 +21,9 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
 #endif
+#if defined(__linux__) && defined(__GLIBC__)
+#include <unistd.h>
+#endif
 
 #include <cstdio>
 #include <cstdlib>
@@ -166,10 +169,32 @@ void print_diagnosis(std::ostream& out, const std::string& input, const M3::Surf
   out << d.message << "\n";
 }
 
+// Page faults are a large share of a run on virtual machines (a third of the armadillo's refinement
+// and output here): huge pages cut them 512-fold. Where the kernel gives transparent huge pages only
+// on request ("madvise"), glibc requests them when told by a tunable it reads at start-up, so the
+// program starts itself again with it, unless the caller has set tunables of their own. The mesh is
+// the same bit for bit.
+void restart_with_huge_pages(char** argv)
+{
+#if defined(__linux__) && defined(__GLIBC__)
+  if(std::getenv("GLIBC_TUNABLES")) return;
+  std::ifstream mode_file("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string mode;
+  std::getline(mode_file, mode);
+  if(mode.find("[madvise]") == std::string::npos) return;
+  if(setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  unsetenv("GLIBC_TUNABLES"); // execv failed: go on as started
+#else
+  (void)argv;
+#endif
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+  restart_with_huge_pages(argv);
   std::string error;
   const std::optional<Options> options = parse(argc, argv, error);
   if(!options) {

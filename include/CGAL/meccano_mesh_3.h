@@ -131,7 +131,7 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
   \cgalParamNBegin{sliding_sweeps}
     \cgalParamDescription{sweeps of the optimization over every vertex with the boundary sliding (the later
       ones visit only the vertices of the worst tetrahedra); each raises the mean quality a little, for
-      about 0.3 s per 500,000 tetrahedra on two cores}
+      0.1 to 0.3 s per 570,000 tetrahedra on two cores}
     \cgalParamType{`int`}
     \cgalParamDefault{5}
   \cgalParamNEnd
