@@ -200,13 +200,14 @@ private:
       if(!(length > 0)) return false;
       ft.normal = (1. / length) * ft.normal;
       const double area = face_orient(ft.face, ft.cube[0], ft.cube[1], ft.cube[2]);
-      // The barycentric coordinates b0 = orient(p, c1, c2) / area and b1 = orient(p, c2, c0) / area,
-      // affine in the face's coordinates (u, w) of p - c0: relative to a corner, since the triangles
-      // are so small that absolute coordinates would cancel.
+      // The barycentric coordinates b0 = orient(p, c1, c2) / area and b1 = orient(p, c2, c0) / area
+      // are affine in p: 1 and 0 at c0, plus their gradients times p - c0 in the face's coordinates
+      // (u, w). Relative to a corner, since the triangles are so small that absolute coordinates
+      // would cancel.
       const int u = (face_axis(ft.face) + 1) % 3, w = (face_axis(ft.face) + 2) % 3;
       for(int i = 0; i < 2; ++i) {
         const Point &q = ft.cube[(i + 1) % 3], &r = ft.cube[(i + 2) % 3];
-        ft.barycentric[i] = {i == 0 ? 1. : 0., (q[w] - r[w]) / area, (r[u] - q[u]) / area};
+        ft.gradient[i] = {(q[w] - r[w]) / area, (r[u] - q[u]) / area};
       }
     }
     // The error at a cube point given by its barycentric coordinates b in a triangle of the fan.
@@ -261,9 +262,9 @@ private:
         for(const Fan_triangle& ft : fan) {
           if(!ok) return;
           if(ft.face != f) continue;
-          const auto &k0 = ft.barycentric[0], &k1 = ft.barycentric[1];
+          const auto &g0 = ft.gradient[0], &g1 = ft.gradient[1];
           const double du = p[u] - ft.cube[0][u], dw = p[w] - ft.cube[0][w];
-          const double b0 = k0[0] + k0[1] * du + k0[2] * dw, b1 = k1[0] + k1[1] * du + k1[2] * dw;
+          const double b0 = 1. + g0[0] * du + g0[1] * dw, b1 = g1[0] * du + g1[1] * dw;
           const double b2 = 1. - b0 - b1;
           // Rounding may put a vertex on an edge of the fan just outside both its triangles.
           const double inside = -1e-12;
@@ -282,7 +283,7 @@ private:
     std::array<std::uint32_t, 3> vertex;
     Point cube[3], position[3];
     internal::Vec3 normal;
-    std::array<double, 3> barycentric[2]; // b0 and b1 of a cube point: constant, u and w coefficients
+    std::array<double, 2> gradient[2]; // of the barycentric coordinates b0 and b1, in the face's (u, w)
   };
 
   static int on_sides(const Point& c)

@@ -148,10 +148,8 @@ public:
   double operator()(const Vec3& x, double delta, double p, Vec3* gradient = nullptr, double (*hessian)[3] = nullptr)
   {
     if(!modified_determinants(x, delta, gradient != nullptr)) return std::numeric_limits<double>::infinity();
-    Vec3 unused;
-    Vec3& g = gradient ? *gradient : unused;
-    if(p == 1.) return gradient ? sum<true, true>(x, p, g, hessian) : sum<true, false>(x, p, g, hessian);
-    return gradient ? sum<false, true>(x, p, g, hessian) : sum<false, false>(x, p, g, hessian);
+    if(p == 1.) return gradient ? sum<true, true>(x, p, gradient, hessian) : sum<true, false>(x, p, gradient, hessian);
+    return gradient ? sum<false, true>(x, p, gradient, hessian) : sum<false, false>(x, p, gradient, hessian);
   }
 
 private:
@@ -188,7 +186,7 @@ private:
   }
 
   template <bool unit_power, bool derivatives>
-  double sum(const Vec3& x, double p, Vec3& gradient, double (*hessian)[3]) const
+  double sum(const Vec3& x, double p, Vec3* gradient, double (*hessian)[3]) const
   {
     double value = 0, g0 = 0, g1 = 0, g2 = 0, H00 = 0, H01 = 0, H02 = 0, H11 = 0, H12 = 0, H22 = 0;
     for(std::size_t k = 0; k < n_; ++k) {
@@ -224,7 +222,7 @@ private:
       H22 += entry(2, 2);
     }
     if(derivatives) {
-      gradient = {gradient[0] + g0, gradient[1] + g1, gradient[2] + g2};
+      *gradient = {(*gradient)[0] + g0, (*gradient)[1] + g1, (*gradient)[2] + g2};
       hessian[0][0] += H00;
       hessian[0][1] += H01;
       hessian[0][2] += H02;

@@ -24,30 +24,51 @@ struct Polygon_soup_topology
   std::size_t components = 0;            // connected through edges, over the points polygons use
 };
 
-// Edge and vertex manifoldness and connected components measured on the soup itself, so that
-// inputs no halfedge mesh can hold are measured too.
-template <class PolygonRange>
-Polygon_soup_topology polygon_soup_topology(std::size_t n_points, const PolygonRange& polygons)
+// A use of the edge {a < b} by a polygon: its corners at a and at b (the polygons' corners numbered
+// in order), and whether the polygon runs from a to b.
+struct Polygon_edge_use
 {
-  struct Edge_use { std::uint32_t a, b, corner_a, corner_b; };
-  std::vector<Edge_use> uses;
-  std::vector<std::uint32_t> corner_vertex;
-  for(const auto& polygon : polygons) {
-    const std::uint32_t first_corner = static_cast<std::uint32_t>(corner_vertex.size());
+  std::uint32_t a, b, corner_a, corner_b, polygon;
+  bool forward;
+};
+
+// Every edge use of the soup, sorted by edge, then corner; `corner_vertex`, if given, receives the
+// vertex of each corner.
+template <class PolygonRange>
+std::vector<Polygon_edge_use> sorted_edge_uses(const PolygonRange& polygons,
+                                               std::vector<std::uint32_t>* corner_vertex = nullptr)
+{
+  std::vector<Polygon_edge_use> uses;
+  if(corner_vertex) corner_vertex->clear();
+  std::uint32_t first_corner = 0;
+  for(std::uint32_t p = 0; p < polygons.size(); ++p) {
+    const auto& polygon = polygons[p];
     const std::size_t n = polygon.size();
     for(std::size_t i = 0; i < n; ++i) {
       const std::uint32_t u = static_cast<std::uint32_t>(polygon[i]);
       const std::uint32_t v = static_cast<std::uint32_t>(polygon[(i + 1) % n]);
       const std::uint32_t cu = first_corner + static_cast<std::uint32_t>(i);
       const std::uint32_t cv = first_corner + static_cast<std::uint32_t>((i + 1) % n);
-      if(u < v) uses.push_back({u, v, cu, cv});
-      else uses.push_back({v, u, cv, cu});
+      if(u < v) uses.push_back({u, v, cu, cv, p, true});
+      else uses.push_back({v, u, cv, cu, p, false});
     }
-    for(const auto& v : polygon) corner_vertex.push_back(static_cast<std::uint32_t>(v));
+    if(corner_vertex)
+      for(const auto& v : polygon) corner_vertex->push_back(static_cast<std::uint32_t>(v));
+    first_corner += static_cast<std::uint32_t>(n);
   }
-  std::sort(uses.begin(), uses.end(), [](const Edge_use& x, const Edge_use& y) {
+  std::sort(uses.begin(), uses.end(), [](const Polygon_edge_use& x, const Polygon_edge_use& y) {
     return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : x.corner_a < y.corner_a);
   });
+  return uses;
+}
+
+// Edge and vertex manifoldness and connected components measured on the soup itself, so that
+// inputs no halfedge mesh can hold are measured too.
+template <class PolygonRange>
+Polygon_soup_topology polygon_soup_topology(std::size_t n_points, const PolygonRange& polygons)
+{
+  std::vector<std::uint32_t> corner_vertex;
+  const std::vector<Polygon_edge_use> uses = sorted_edge_uses(polygons, &corner_vertex);
 
   Polygon_soup_topology result;
   Disjoint_sets fans(corner_vertex.size()), parts(n_points);
@@ -87,20 +108,7 @@ Polygon_soup_topology polygon_soup_topology(std::size_t n_points, const PolygonR
 template <class PolygonRange>
 bool orient_manifold_polygon_soup(PolygonRange& polygons)
 {
-  // Each use of an edge (a < b) by a polygon, and whether the polygon runs from a to b.
-  struct Edge_use { std::uint32_t a, b, polygon; bool forward; };
-  std::vector<Edge_use> uses;
-  for(std::uint32_t p = 0; p < polygons.size(); ++p) {
-    const std::size_t n = polygons[p].size();
-    for(std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t u = static_cast<std::uint32_t>(polygons[p][i]);
-      const std::uint32_t v = static_cast<std::uint32_t>(polygons[p][(i + 1) % n]);
-      uses.push_back({std::min(u, v), std::max(u, v), p, u < v});
-    }
-  }
-  std::sort(uses.begin(), uses.end(), [](const Edge_use& x, const Edge_use& y) {
-    return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : x.polygon < y.polygon);
-  });
+  const std::vector<Polygon_edge_use> uses = sorted_edge_uses(polygons);
   // The polygons across each edge of a polygon, and whether the two run the same way along it.
   std::vector<std::size_t> begin(polygons.size() + 1, 0);
   for(std::size_t i = 0; i + 1 < uses.size(); ++i)
