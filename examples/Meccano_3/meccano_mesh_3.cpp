@@ -169,20 +169,18 @@ void print_diagnosis(std::ostream& out, const std::string& input, const M3::Surf
   out << d.message << "\n";
 }
 
-// Page faults are a large share of a run on virtual machines (a third of the armadillo's refinement
-// and output here): huge pages cut them 512-fold. Where the kernel gives transparent huge pages only
-// on request ("madvise"), glibc requests them when told by a tunable it reads at start-up, so the
-// program starts itself again with it, unless the caller has set tunables of their own. The mesh is
-// the same bit for bit.
-void restart_with_huge_pages(char** argv)
+// The first touch of new memory is a large share of a run on virtual machines (a third of the
+// armadillo's refinement and output here). glibc is told, by tunables it reads at start-up, to ask
+// for transparent huge pages (512 times fewer faults where the kernel gives them only on request),
+// and to keep the memory freed by one stage for the next ones instead of giving it back to the
+// kernel (large blocks from the heap, never trimmed). The program starts itself again with them,
+// unless the caller has set tunables of their own. The mesh is the same bit for bit.
+void restart_with_malloc_tunables(char** argv)
 {
 #if defined(__linux__) && defined(__GLIBC__)
   if(std::getenv("GLIBC_TUNABLES")) return;
-  std::ifstream mode_file("/sys/kernel/mm/transparent_hugepage/enabled");
-  std::string mode;
-  std::getline(mode_file, mode);
-  if(mode.find("[madvise]") == std::string::npos) return;
-  if(setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+  if(setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736", 1) != 0)
+    return;
   execv("/proc/self/exe", argv);
   unsetenv("GLIBC_TUNABLES"); // execv failed: go on as started
 #else
@@ -194,7 +192,7 @@ void restart_with_huge_pages(char** argv)
 
 int main(int argc, char** argv)
 {
-  restart_with_huge_pages(argv);
+  restart_with_malloc_tunables(argv);
   std::string error;
   const std::optional<Options> options = parse(argc, argv, error);
   if(!options) {

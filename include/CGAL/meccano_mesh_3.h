@@ -221,15 +221,18 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
   M3::Cube_surface_map<K> local_map;
   M3::Cube_surface_map<K>& map = map_output ? *map_output : local_map;
   M3::internal::Meccano_volume volume;
-  M3::internal::Meccano_mesher<K, decltype(visitor)> mesher(settings, visitor);
-  if(mesher.run(checked, result, map, volume) != M3::Error_code::SUCCESS) return finish(result.status, "");
+  {
+    // The mesher (with the refinement tree) is gone before the output: its memory is reused.
+    M3::internal::Meccano_mesher<K, decltype(visitor)> mesher(settings, visitor);
+    if(mesher.run(checked, result, map, volume) != M3::Error_code::SUCCESS) return finish(result.status, "");
+  }
 
   // The result: checked with exact predicates, then stored in the C3T3.
   const auto output_start = std::chrono::steady_clock::now();
   M3::Tetrahedron_soup<K::Point_3> soup;
   for(const auto& p : volume.positions) soup.points.emplace_back(p[0], p[1], p[2]);
-  soup.tetrahedra = volume.leaves.tetrahedra;
-  soup.boundary_triangles = volume.leaves.boundary_triangles;
+  soup.tetrahedra = std::move(volume.leaves.tetrahedra);
+  soup.boundary_triangles = std::move(volume.leaves.boundary_triangles);
   soup.boundary_patches.assign(volume.leaves.boundary_patches.begin(), volume.leaves.boundary_patches.end());
   result.quality = M3::measure_mesh_quality(soup.points, soup.tetrahedra);
   const auto face_uses = M3::internal::sorted_face_uses(soup.tetrahedra);

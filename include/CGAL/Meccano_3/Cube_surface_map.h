@@ -195,10 +195,10 @@ public:
     });
   }
 
-  /// Calls `f(v)` for the vertices v of the map's triangles of face `face` that overlap the box
-  /// [low, high] (in the face's two coordinates), among them every vertex whose cube point lies in
-  /// the box, searching from the point `start` of the box (located from `hint`). The box must be
-  /// connected to `start` through the face: a triangle or a fan of them containing it.
+  /// Calls `f(v)` for the vertices v of the map's triangles of face `face` whose cube points lie in
+  /// the box [low, high] (in the face's two coordinates) widened by a billionth of its size, so that
+  /// rounding drops none, searching from the point `start` of the box (located from `hint`). The box
+  /// must be connected to `start` through the face: a triangle or a fan of them containing it.
   template <class Function>
   void for_each_vertex_in_box(int face, const Point& low, const Point& high, const Point& start, Index hint,
                               Function f) const
@@ -223,6 +223,9 @@ public:
       vertex_stamp.assign(cube_.size(), 0);
       stamp = 0;
     }
+    const double margin = 1e-9 * std::max(high[a1] - low[a1], high[a2] - low[a2]);
+    const double u_low = low[a1] - margin, u_high = high[a1] + margin, v_low = low[a2] - margin,
+                 v_high = high[a2] + margin;
     ++stamp;
     stack.clear();
     std::array<double, 3> bary;
@@ -234,7 +237,8 @@ public:
       for(Index v : triangles_[t]) {
         if(vertex_stamp[v] == stamp) continue;
         vertex_stamp[v] = stamp;
-        f(v);
+        const Point& p = cube_[v];
+        if(p[a1] >= u_low && p[a1] <= u_high && p[a2] >= v_low && p[a2] <= v_high) f(v);
       }
       for(int i = 0; i < 3; ++i) {
         const Index n = neighbor_[3 * t + i];

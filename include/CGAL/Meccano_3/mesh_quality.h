@@ -13,9 +13,9 @@
 #include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Random.h>
@@ -255,8 +255,18 @@ double max_distance_to_mesh(std::vector<Point> samples, const TriangleMesh& tm)
 {
   CGAL::spatial_sort(samples.begin(), samples.end());
   using K = typename Kernel_traits<Point>::Kernel;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>>>;
-  Tree tree(faces(tm).first, faces(tm).second, tm);
+  // The triangles stored flat (as the face graph primitive makes them, so that the tree is the same):
+  // a query then reads them directly instead of walking the halfedges.
+  using Triangles = std::vector<typename K::Triangle_3>;
+  Triangles triangles;
+  triangles.reserve(num_faces(tm));
+  const auto vpm = get(CGAL::vertex_point, tm);
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    triangles.emplace_back(get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)), get(vpm, source(h, tm)));
+  }
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, typename Triangles::const_iterator>>>;
+  Tree tree(triangles.begin(), triangles.end());
   tree.build();
   tree.accelerate_distance_queries(); // built now, not lazily by the first query of some thread
   const std::size_t block = 1024, blocks = (samples.size() + block - 1) / block;
