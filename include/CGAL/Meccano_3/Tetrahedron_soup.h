@@ -282,6 +282,11 @@ void c3t3_to_tetrahedron_soup(const C3T3& c3t3, Tetrahedron_soup<Point_3>& soup,
   boost::unordered_map<Vertex_handle, std::uint32_t> local;
   auto& index = vertex_index ? *vertex_index : local;
   index.clear();
+  index.reserve(tr.number_of_vertices());
+  soup.points.reserve(tr.number_of_vertices());
+  soup.tetrahedra.reserve(c3t3.number_of_cells_in_complex());
+  soup.boundary_triangles.reserve(c3t3.number_of_facets_in_complex());
+  soup.boundary_patches.reserve(c3t3.number_of_facets_in_complex());
   auto id = [&](Vertex_handle v) {
     auto [it, inserted] = index.emplace(v, static_cast<std::uint32_t>(soup.points.size()));
     if(inserted) {

@@ -530,12 +530,13 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   int stamp = 0;
   for(report.sweeps = 0; report.sweeps < options.max_sweeps;) {
     const bool full = report.sweeps < options.full_sweeps;
-    if(!full)
-      for_each_vertex_or_tetrahedron(n, [&](std::size_t v) {
-        active[v] = 0;
-        for(std::size_t k = star_begin[v]; k < star_begin[v + 1] && !active[v]; ++k)
-          active[v] = quality[star[k]] < options.active_quality;
-      });
+    if(!full) {
+      // The vertices of the worst tetrahedra: one pass over the qualities, a few of them marked.
+      std::fill(active.begin(), active.end(), 0);
+      for(std::size_t t = 0; t < tetrahedra.size(); ++t)
+        if(quality[t] < options.active_quality)
+          for(std::uint32_t v : tetrahedra[t]) active[v] = 1;
+    }
     omega = report.sweeps + 1 < options.full_sweeps ? options.over_relaxation : 1.;
     ++report.sweeps;
     visited.clear();
