@@ -8,6 +8,8 @@
 // measured by the same quality toolkit. The sizes are matched to Meccano_3's mesh: TetGen's volume
 // bound is its mean tetrahedron volume, Mesh_3's facet and cell sizes its mean edge length and
 // Mesh_3's facet distance the tolerance. Each run is a child process, so that its peak memory is its own.
+// Every system runs on one thread (TetGen and this Mesh_3 are sequential): TBB is held to one thread
+// before anything uses it, which also keeps it from having worker threads that a fork would lose.
 
 #include "other_meshers.h"
 
@@ -19,6 +21,9 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/meccano_mesh_3.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -131,6 +136,9 @@ bool meccano(const Surface& surface, double relative_tolerance, Soup& soup)
 
 int main(int argc, char** argv)
 {
+#ifdef CGAL_LINKED_WITH_TBB
+  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+#endif
   int runs = 3;
   double relative_tolerance = M3::defaults::relative_tolerance;
   std::string csv_file;
@@ -156,7 +164,7 @@ int main(int argc, char** argv)
     csv << "input,system,options,valid,tetrahedra,vertices,boundary_triangles,seconds,peak_mib,min_q,mean_q,"
            "below_0.1,below_0.2,below_0.3,min_dihedral,max_dihedral,hausdorff_relative\n";
   }
-  std::printf("Median wall time of %d runs; peak resident memory of the run's process; mean ratio q; "
+  std::printf("Median wall time of %d runs on one thread; peak resident memory of the run's process; mean ratio q; "
               "Hausdorff distance relative to the bounding-box diagonal. Meccano_3 relative tolerance %g.\n\n",
               runs, relative_tolerance);
   std::printf("| input | system | options | tetrahedra | vertices | boundary triangles | time s | peak MiB |"
@@ -180,7 +188,8 @@ int main(int argc, char** argv)
                     r.hausdorff);
       std::fflush(stdout);
       if(csv)
-        csv << name << ',' << system << ',' << options << ',' << r.ok << ',' << r.tetrahedra << ',' << r.vertices << ','
+        // The options hold commas: quoted (they hold no quote).
+        csv << name << ',' << system << ",\"" << options << "\"," << r.ok << ',' << r.tetrahedra << ',' << r.vertices << ','
             << r.boundary_triangles << ',' << r.seconds << ',' << r.peak_mib << ',' << r.min_q << ',' << r.mean_q << ','
             << r.below[0] << ',' << r.below[1] << ',' << r.below[2] << ',' << r.min_dihedral << ',' << r.max_dihedral
             << ',' << r.hausdorff << '\n';
