@@ -272,10 +272,10 @@ double max_distance_to_mesh(std::vector<Point> samples, const TriangleMesh& tm)
   const std::size_t block = 1024, blocks = (samples.size() + block - 1) / block;
   std::vector<double> largest(blocks, 0.);
   for_each_index(blocks, [&](std::size_t b) {
-    Point hint = tree.closest_point(samples[b * block]);
+    Point closest = tree.closest_point(samples[b * block]);
     for(std::size_t i = b * block; i < std::min(samples.size(), (b + 1) * block); ++i) {
-      hint = tree.closest_point(samples[i], hint);
-      largest[b] = std::max(largest[b], CGAL::to_double(CGAL::squared_distance(hint, samples[i])));
+      if(i > b * block) closest = tree.closest_point(samples[i], closest);
+      largest[b] = std::max(largest[b], CGAL::to_double(CGAL::squared_distance(closest, samples[i])));
     }
   }, true, 1);
   return std::sqrt(blocks ? *std::max_element(largest.begin(), largest.end()) : 0.);

@@ -191,7 +191,9 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
     return d;
   }
 
-  internal::set_topology(internal::polygon_soup_topology(points.size(), polygons), d);
+  // The sorted edge uses serve the topology and, later, the orientation.
+  std::vector<internal::Polygon_edge_use> uses = internal::sorted_edge_uses(polygons);
+  internal::set_topology(internal::polygon_soup_topology(points.size(), polygons, uses), d);
   // Coincident points are merged only where that stitches borders (STL repeats every vertex) without
   // pinching the surface: two distinct vertices at one place on a closed surface are a
   // self-intersection, which the geometric check reports as such.
@@ -200,8 +202,11 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
     std::vector<Polygon> merged_polygons = polygons;
     const std::size_t merged = PMP::merge_duplicate_points_in_polygon_soup(merged_points, merged_polygons);
     Surface_diagnosis m = d;
-    if(merged > 0)
-      internal::set_topology(internal::polygon_soup_topology(merged_points.size(), merged_polygons), m);
+    std::vector<internal::Polygon_edge_use> merged_uses;
+    if(merged > 0) {
+      merged_uses = internal::sorted_edge_uses(merged_polygons);
+      internal::set_topology(internal::polygon_soup_topology(merged_points.size(), merged_polygons, merged_uses), m);
+    }
     const bool pure_soup = d.border_edges == d.edges;
     if(merged > 0 && m.border_edges < d.border_edges &&
        (pure_soup || m.non_manifold_edges + m.non_manifold_vertices <=
@@ -211,6 +216,7 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
       d.notes.push_back("merged " + std::to_string(merged) + " duplicate points");
       points.swap(merged_points);
       polygons.swap(merged_polygons);
+      uses.swap(merged_uses);
     }
   }
   d.vertices = points.size();
@@ -220,7 +226,7 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
   }
 
   const std::vector<Polygon> as_read = polygons;
-  d.orientable = internal::orient_manifold_polygon_soup(polygons);
+  d.orientable = internal::orient_manifold_polygon_soup(polygons, uses);
   if(!d.orientable) {
     internal::describe_diagnosis(d);
     return d;

@@ -32,14 +32,11 @@ struct Polygon_edge_use
   bool forward;
 };
 
-// Every edge use of the soup, sorted by edge, then corner; `corner_vertex`, if given, receives the
-// vertex of each corner.
+// Every edge use of the soup, sorted by edge, then corner.
 template <class PolygonRange>
-std::vector<Polygon_edge_use> sorted_edge_uses(const PolygonRange& polygons,
-                                               std::vector<std::uint32_t>* corner_vertex = nullptr)
+std::vector<Polygon_edge_use> sorted_edge_uses(const PolygonRange& polygons)
 {
   std::vector<Polygon_edge_use> uses;
-  if(corner_vertex) corner_vertex->clear();
   std::uint32_t first_corner = 0;
   for(std::uint32_t p = 0; p < polygons.size(); ++p) {
     const auto& polygon = polygons[p];
@@ -52,8 +49,6 @@ std::vector<Polygon_edge_use> sorted_edge_uses(const PolygonRange& polygons,
       if(u < v) uses.push_back({u, v, cu, cv, p, true});
       else uses.push_back({v, u, cv, cu, p, false});
     }
-    if(corner_vertex)
-      for(const auto& v : polygon) corner_vertex->push_back(static_cast<std::uint32_t>(v));
     first_corner += static_cast<std::uint32_t>(n);
   }
   std::sort(uses.begin(), uses.end(), [](const Polygon_edge_use& x, const Polygon_edge_use& y) {
@@ -63,12 +58,14 @@ std::vector<Polygon_edge_use> sorted_edge_uses(const PolygonRange& polygons,
 }
 
 // Edge and vertex manifoldness and connected components measured on the soup itself, so that
-// inputs no halfedge mesh can hold are measured too.
+// inputs no halfedge mesh can hold are measured too; `uses` are the polygons' sorted edge uses.
 template <class PolygonRange>
-Polygon_soup_topology polygon_soup_topology(std::size_t n_points, const PolygonRange& polygons)
+Polygon_soup_topology polygon_soup_topology(std::size_t n_points, const PolygonRange& polygons,
+                                            const std::vector<Polygon_edge_use>& uses)
 {
-  std::vector<std::uint32_t> corner_vertex;
-  const std::vector<Polygon_edge_use> uses = sorted_edge_uses(polygons, &corner_vertex);
+  std::vector<std::uint32_t> corner_vertex; // in the corners' order of sorted_edge_uses()
+  for(const auto& polygon : polygons)
+    for(const auto& v : polygon) corner_vertex.push_back(static_cast<std::uint32_t>(v));
 
   Polygon_soup_topology result;
   Disjoint_sets fans(corner_vertex.size()), parts(n_points);
@@ -101,14 +98,19 @@ Polygon_soup_topology polygon_soup_topology(std::size_t n_points, const PolygonR
   return result;
 }
 
+template <class PolygonRange>
+Polygon_soup_topology polygon_soup_topology(std::size_t n_points, const PolygonRange& polygons)
+{
+  return polygon_soup_topology(n_points, polygons, sorted_edge_uses(polygons));
+}
+
 // Orients the polygons of a soup whose edges and vertices are manifold consistently, each connected
 // part as its first polygon is (a polygon turned keeps its first vertex): a walk across the edges.
 // Returns false when a part is not orientable. Much faster than PMP::orient_polygon_soup(), which
-// also splits non-manifold vertices, refused here before.
+// also splits non-manifold vertices, refused here before. `uses` are the polygons' sorted edge uses.
 template <class PolygonRange>
-bool orient_manifold_polygon_soup(PolygonRange& polygons)
+bool orient_manifold_polygon_soup(PolygonRange& polygons, const std::vector<Polygon_edge_use>& uses)
 {
-  const std::vector<Polygon_edge_use> uses = sorted_edge_uses(polygons);
   // The polygons across each edge of a polygon, and whether the two run the same way along it.
   std::vector<std::size_t> begin(polygons.size() + 1, 0);
   for(std::size_t i = 0; i + 1 < uses.size(); ++i)
