@@ -4,12 +4,13 @@
 """Makes the user manual's figures (doc/Meccano_3/fig/*.png) from a real run of meccano_mesh_3.
 
 usage (from the repository root, after the build):
-    /usr/bin/python3 doc/Meccano_3/make_figures.py [build/data/meshes/armadillo.off]
+    /usr/bin/python3 doc/Meccano_3/make_figures.py [build/data/meshes/armadillo.off [build/data/meshes/beam.off]]
 
 It runs build/examples/Meccano_3/meccano_mesh_3 on the input with every output, then draws with
 matplotlib (Debian's python3-matplotlib): the surface partition coloured by patch, the face maps on
 the cube, the cube mesh after refinement, a cross-section of the mesh coloured by mean ratio and the
-quality histogram.
+quality histogram. On the second input, an elongated solid, it draws the box meccano: the partition,
+the box's mesh and the solid's mesh.
 """
 import json
 import os
@@ -145,20 +146,50 @@ def cross_section(vertices, tetrahedra, axis, level):
     return polygons, cut
 
 
-def main():
-    surface = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build", "data", "meshes", "armadillo.off")
-    program = os.path.join(ROOT, "build", "examples", "Meccano_3", "meccano_mesh_3")
-    os.makedirs(FIG, exist_ok=True)
+PROGRAM = os.path.join(ROOT, "build", "examples", "Meccano_3", "meccano_mesh_3")
+
+
+def run(surface):
+    """Every output of a run of meccano_mesh_3 on `surface`, read back."""
     with tempfile.TemporaryDirectory() as work:
         out = lambda name: os.path.join(work, name)
-        subprocess.run([program, surface, "-o", out("mesh.mesh"), "--parametrization", out("cube.mesh"),
+        subprocess.run([PROGRAM, surface, "-o", out("mesh.mesh"), "--parametrization", out("cube.mesh"),
                         "--stats", out("stats.json"), "--patches", out("patches.ply"),
                         "--flattened", out("flat.off"), "--quiet"], check=True)
-        vertices, triangles, patches = read_ply_patches(out("patches.ply"))
-        flat, flat_triangles = read_off(out("flat.off"))
-        mesh_vertices, boundary, references, tetrahedra = read_medit(out("mesh.mesh"))
-        cube_vertices, _, _, _ = read_medit(out("cube.mesh"))
-        stats = json.load(open(out("stats.json")))
+        return (read_ply_patches(out("patches.ply")), read_off(out("flat.off")), read_medit(out("mesh.mesh")),
+                read_medit(out("cube.mesh")), json.load(open(out("stats.json"))))
+
+
+def box_figure(surface):
+    """The box meccano of an elongated solid: its partition, the box's mesh, the solid's mesh."""
+    (vertices, triangles, patches), _, (mesh_vertices, boundary, references, _), (cube_vertices, _, _, _), stats = run(surface)
+    cubes = np.array(stats["result"]["meccano"]["cubes"])
+    box_vertices = cube_vertices * cubes  # the parametrization is the box scaled to [0,1]^3
+    fig = plt.figure(figsize=(12, 4))
+    panels = [(vertices, triangles, PATCH_COLOURS[patches - 1], False, "the partition"),
+              (box_vertices, boundary, PATCH_COLOURS[references - 1], True,
+               "the box of %d x %d x %d cubes, refined" % tuple(cubes)),
+              (mesh_vertices, boundary, PATCH_COLOURS[references - 1], True, "the mesh of the solid")]
+    for k, (v, t, colours, edges, title) in enumerate(panels):
+        ax = fig.add_subplot(1, 3, k + 1, projection="3d")
+        draw_surface(ax, v, t, colours, 25, -60, edges)
+        ax.set_title(title)
+    q = stats["result"]["quality"]
+    fig.suptitle("%s: %d tetrahedra, min mean ratio %.3f, mean %.3f" %
+                 (os.path.basename(surface), q["tetrahedra"], q["min_mean_ratio"], q["mean_mean_ratio"]))
+    fig.tight_layout()
+    fig.savefig(os.path.join(FIG, "box_meccano.png"), dpi=60)
+    plt.close(fig)
+
+
+def main():
+    meshes = os.path.join(ROOT, "build", "data", "meshes")
+    surface = sys.argv[1] if len(sys.argv) > 1 else os.path.join(meshes, "armadillo.off")
+    elongated = sys.argv[2] if len(sys.argv) > 2 else os.path.join(meshes, "beam.off")
+    os.makedirs(FIG, exist_ok=True)
+    box_figure(elongated)
+    ((vertices, triangles, patches), (flat, flat_triangles), (mesh_vertices, boundary, references, tetrahedra),
+     (cube_vertices, _, _, _), stats) = run(surface)
 
     # The solid seen with its second coordinate up (the armadillo stands on its feet along y).
     upright = lambda v: v[:, [0, 2, 1]] * np.array([1, -1, 1])

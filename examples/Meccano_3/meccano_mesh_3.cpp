@@ -4,7 +4,7 @@
 // meccano_mesh_3: the command-line front end of the package.
 //   meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]
 //                  [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]
-//                  [--patches OUT.ply] [--flattened OUT.off] [--threads N] [--quiet] [--check]
+//                  [--patches OUT.ply] [--flattened OUT.off] [--cubes N0,N1,N2] [--threads N] [--quiet] [--check]
 // Exit status: 0 success, 2 usage error, 3 unreadable input, 4 input refused, 5 meshing failed.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -25,6 +25,8 @@
 #include <unistd.h>
 #endif
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -45,6 +47,7 @@ struct Options
   std::string input, mesh_file, vtu_file, parametrization_file, stats_file, patches_file, flattened_file;
   std::optional<double> tolerance, relative_tolerance;
   std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds;
+  std::optional<std::array<int, 3>> cubes;
   int threads = 0;
   bool quiet = false, check = false, no_sliding = false;
 };
@@ -54,7 +57,8 @@ const std::string usage = std::string() +
   "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]\n"
   "                      [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
-  "                      [--repair-rounds R] [--no-sliding] [--threads N] [--quiet] [--check]\n"
+  "                      [--repair-rounds R] [--no-sliding] [--cubes N0,N1,N2] [--threads N] [--quiet]\n"
+  "                      [--check]\n"
   "  INPUT                  closed genus-zero surface (OFF, OBJ, STL, PLY, ...)\n"
   "  -o OUT.mesh            the tetrahedral mesh (Medit), boundary triangles referenced by cube face id\n"
   "  --vtu OUT.vtu          the mesh for ParaView, with per-cell quality and per-vertex cube point\n"
@@ -74,6 +78,13 @@ const std::string usage = std::string() +
   "  --sliding-sweeps S     sweeps over every vertex with the boundary sliding (default " + std::to_string(M3::defaults::sliding_sweeps) + ")\n"
   "  --repair-rounds R      rounds of bisecting the tetrahedra left inverted (default " + std::to_string(M3::defaults::repair_rounds) + ")\n"
   "  --no-sliding           keep the boundary vertices where the face maps put them\n"
+  "  --cubes N0,N1,N2       the meccano as a box of N0 x N1 x N2 cubes along the solid's axes, each in [1, 64],\n"
+  "                         4096 cubes at most\n"
+  "                         (default: the cube, or a box for a solid at least " + [] {
+    std::ostringstream text;
+    text << M3::defaults::box_elongation;
+    return text.str();
+  }() + " times longer than thick)\n"
   "  --threads N            number of threads (default: all cores)\n"
   "  --quiet                no progress lines\n"
   "  --check                only check the input and print the report\n";
@@ -136,6 +147,17 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--max-sweeps" ? o.max_sweeps.emplace()
        : a == "--sliding-sweeps" ? o.sliding_sweeps.emplace()
                              : o.repair_rounds.emplace()) = static_cast<int>(x);
+    } else if(a == "--cubes") {
+      if(!(v = value(i))) return std::nullopt;
+      std::array<int, 3> n{};
+      int used = 0;
+      if(std::sscanf(v, "%d,%d,%d%n", &n[0], &n[1], &n[2], &used) != 3 || v[used] != '\0' ||
+         std::min({n[0], n[1], n[2]}) < 1 || std::max({n[0], n[1], n[2]}) > 64 || n[0] * n[1] * n[2] > 4096) {
+        error = std::string("--cubes must be three whole numbers from 1 to 64 separated by commas, 4096 cubes at most, "
+                            "not '") + v + "'";
+        return std::nullopt;
+      }
+      o.cubes = n;
     } else if(!a.empty() && a[0] == '-') {
       error = "unknown option " + a;
       return std::nullopt;
@@ -186,6 +208,21 @@ void restart_with_malloc_tunables(char** argv)
 #else
   (void)argv;
 #endif
+}
+
+// "the cube" or "a box of 5 x 1 x 1 cubes", and which of the meccanos tried it was.
+std::string meccano_name(const M3::Meccano_result& r)
+{
+  const auto& n = r.placement.cubes;
+  std::string name = n[0] == 1 && n[1] == 1 && n[2] == 1
+                       ? "the cube"
+                       : "a box of " + std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) + " cubes";
+  if(r.attempts.size() > 1) {
+    std::size_t k = 0;
+    while(k + 1 < r.attempts.size() && r.attempts[k].cubes != n) ++k;
+    name += " (number " + std::to_string(k + 1) + " of the " + std::to_string(r.attempts.size()) + " meccanos tried)";
+  }
+  return name;
 }
 
 } // namespace
@@ -240,9 +277,26 @@ int main(int argc, char** argv)
               .repair_rounds(o.repair_rounds.value_or(M3::defaults::repair_rounds))
               .boundary_sliding(!o.no_sliding);
   if(!o.quiet) std::fprintf(stderr, "meccano_mesh_3 %s\n", o.input.c_str());
-  const M3::Meccano_result result = CGAL::meccano_mesh_3(surface, c3t3, np);
+  const M3::Meccano_result result =
+    o.cubes ? CGAL::meccano_mesh_3(surface, c3t3, np.meccano_cubes(*o.cubes)) : CGAL::meccano_mesh_3(surface, c3t3, np);
+  auto write_stats = [&](std::ostream& out, const double* hausdorff) {
+    M3::IO::Json_writer json(out);
+    json.begin_object().value("input", o.input);
+    M3::IO::write_json(json, "result", result);
+    if(hausdorff)
+      json.value("hausdorff_distance", *hausdorff).value("hausdorff_relative", *hausdorff / result.bounding_box_diagonal);
+    json.end_object();
+    return bool(out);
+  };
   if(!result.success()) {
     std::cerr << "meccano_mesh_3: " << error_name(result.status) << ": " << result.message << "\n";
+    // The report of a failed run, with every figure reached, so that it can be looked at; the
+    // mesh files are not written.
+    if(!o.stats_file.empty()) {
+      std::ofstream out(o.stats_file, std::ios::binary);
+      if(!(out && write_stats(out, nullptr)))
+        std::cerr << "meccano_mesh_3: output_failed: could not write " << o.stats_file << "\n";
+    }
     return M3::exit_status(result.status);
   }
 
@@ -277,15 +331,7 @@ int main(int argc, char** argv)
     return M3::IO::write_patches_ply(out, map.surface_points(), map.triangles(), map.patches());
   });
   write(o.flattened_file, [&](std::ostream& out) { return M3::IO::write_off(out, map.cube_points(), map.triangles()); });
-  write(o.stats_file, [&](std::ostream& out) {
-    M3::IO::Json_writer json(out);
-    json.begin_object().value("input", o.input);
-    M3::IO::write_json(json, "result", result);
-    json.value("hausdorff_distance", hausdorff)
-      .value("hausdorff_relative", hausdorff / result.bounding_box_diagonal)
-      .end_object();
-    return bool(out);
-  });
+  write(o.stats_file, [&](std::ostream& out) { return write_stats(out, &hausdorff); });
   if(!written) {
     std::cerr << "meccano_mesh_3: output_failed: could not write every output file\n";
     return M3::exit_status(M3::Error_code::OUTPUT_FAILED);
@@ -294,7 +340,8 @@ int main(int argc, char** argv)
   if(!o.quiet) {
     const M3::Mesh_quality& q = result.quality;
     std::printf(
-      "%s: %zu tetrahedra, %zu vertices; %zu boundary triangles and %zu boundary vertices; %d bisection levels.\n"
+      "%s: %zu tetrahedra, %zu vertices; %zu boundary triangles and %zu boundary vertices; %d bisection levels; "
+      "meccano %s.\n"
       "Inverted tetrahedra: %zu after mapping the boundary, %zu after relocating the inner vertices, %zu after "
       "optimization (%d sweeps with the boundary fixed, %d sliding, %d repair rounds).\n"
       "Mean ratio: min %.3f, mean %.3f; %zu below 0.1, %zu below 0.2, %zu below 0.3. Dihedral angles %.1f to %.1f degrees.\n"
@@ -302,7 +349,7 @@ int main(int argc, char** argv)
       "Seconds: check %.2f, placement %.2f, partition %.2f, face maps %.2f, refinement %.2f, mapping %.2f, "
       "relocation %.2f, optimization %.2f, output %.2f; total %.2f.\n",
       o.input.c_str(), result.tetrahedra, result.vertices, result.boundary_triangles, result.boundary_vertices,
-      result.levels, result.inverted_after_mapping, result.inverted_after_relocation, result.inverted_after_optimization,
+      result.levels, meccano_name(result).c_str(), result.inverted_after_mapping, result.inverted_after_relocation, result.inverted_after_optimization,
       result.untangling.sweeps, result.sliding.sweeps, result.repair_rounds, q.min_mean_ratio, q.mean_mean_ratio,
       q.below_0_1, q.below_0_2, q.below_0_3, q.min_dihedral_angle, q.max_dihedral_angle, result.tolerance,
       result.tolerance / result.bounding_box_diagonal, hausdorff, hausdorff / result.bounding_box_diagonal,

@@ -30,12 +30,14 @@ namespace CGAL {
 meshes the solid bounded by `surface` with the meccano method and fills `c3t3` with the mesh; the
 vertices' points on the cube [0,1]^3 (the volume parametrization) go to the named parameter
 `parametrization_map`. The method works in seven steps:
-1. place a cube (the meccano) inside the solid, with the solid's principal axes;
+1. place a cube (the meccano) inside the solid, with the solid's principal axes; an elongated solid
+   gets a box instead, a block of cubes in the proportions of its extents along those axes (when a
+   later stage fails on one meccano, or gives a poor minimum quality, other boxes are tried);
 2. split the surface into six patches with the cube's face structure (conformalized mean curvature
    flow to a sphere, central projection onto the cube, repairs and straightened borders), and map each
    patch one-to-one onto its face with Floater's mean value parametrization: this is the bijection
    phi between the cube's boundary and the surface;
-3. start from the cube in six Kuhn tetrahedra;
+3. start from the cube in six Kuhn tetrahedra (each cube of a box in six, all with the same diagonal);
 4. refine it by Kossaczky's conforming bisection until phi of its boundary triangulation
    approximates the surface within the tolerance;
 5. move the boundary vertices onto the surface through phi;
@@ -91,7 +93,7 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamDefault{the sampled inside point farthest from the surface}
   \cgalParamNEnd
   \cgalParamNBegin{meccano_size}
-    \cgalParamDescription{the cube's edge length (recorded with the parametrization)}
+    \cgalParamDescription{the edge length of the cube, or of each cube of a box meccano (recorded with the parametrization)}
     \cgalParamType{`double`}
     \cgalParamDefault{the largest cube at the centre inside the sphere free of the surface}
   \cgalParamNEnd
@@ -100,6 +102,33 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
       partition (the first rotation tried)}
     \cgalParamType{`std::array<std::array<double,3>,3>`}
     \cgalParamDefault{the principal axes, or the coordinate axes when `principal_axes` is false}
+  \cgalParamNEnd
+  \cgalParamNBegin{meccano_cubes}
+    \cgalParamDescription{the meccano as a block of n0 x n1 x n2 unit cubes along its three axes (a box
+      meccano); {1, 1, 1} is the cube. The patches of the surface are balanced by the box's face areas.
+      The parametrization is still given in [0,1]^3: the box scaled by 1/n_i along axis i. When given, it
+      is the only meccano tried}
+    \cgalParamType{an array of three integers in [1, 64], such as `std::array<int,3>`, 4096 cubes at most}
+    \cgalParamDefault{the meccanos of `Meccano_3::meccano_candidates()`, tried in turn}
+  \cgalParamNEnd
+  \cgalParamNBegin{box_elongation}
+    \cgalParamDescription{the first meccano tried is a box for a solid whose longest extent along the axes is at
+      least this many times the middle one, the cube otherwise (`Meccano_3::meccano_cubes_for()`)}
+    \cgalParamType{`double`, at least 1}
+    \cgalParamDefault{3}
+  \cgalParamNEnd
+  \cgalParamNBegin{meccano_attempts}
+    \cgalParamDescription{how many meccanos of `Meccano_3::meccano_candidates()` may be tried: the next one is
+      tried when the partition, a face map or the untangling fails, or when the mesh's minimum mean ratio
+      is below `retry_quality`; the valid mesh of highest minimum quality is kept (the result's `attempts`
+      lists them all). The visitor sees the stages after the placement once per meccano tried}
+    \cgalParamType{`int`, at least 1}
+    \cgalParamDefault{6}
+  \cgalParamNEnd
+  \cgalParamNBegin{retry_quality}
+    \cgalParamDescription{a valid mesh whose minimum mean ratio is below this is made again on the next meccano}
+    \cgalParamType{`double`}
+    \cgalParamDefault{0.15}
   \cgalParamNEnd
   \cgalParamNBegin{principal_axes}
     \cgalParamDescription{whether the cube follows the solid's principal axes}
@@ -184,6 +213,20 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
   if(!is_default_parameter<NamedParameters, mnp::meccano_axes_t>::value)
     settings.axes = std::array<std::array<double, 3>, 3>(
       choose_parameter(get_parameter(np, mnp::meccano_axes), std::array<std::array<double, 3>, 3>{}));
+  bool cubes_in_range = true;
+  if constexpr(!is_default_parameter<NamedParameters, mnp::meccano_cubes_t>::value) {
+    const auto cubes = get_parameter(np, mnp::meccano_cubes);
+    std::array<unsigned, 3> n{};
+    for(int i = 0; i < 3; ++i) {
+      cubes_in_range = cubes_in_range && cubes[i] >= 1 && cubes[i] <= 64;
+      n[i] = cubes_in_range ? static_cast<unsigned>(cubes[i]) : 1u;
+    }
+    cubes_in_range = cubes_in_range && n[0] * n[1] * n[2] <= 4096;
+    settings.cubes = n;
+  }
+  settings.box_elongation = choose_parameter(get_parameter(np, mnp::box_elongation), M3::defaults::box_elongation);
+  settings.meccano_attempts = choose_parameter(get_parameter(np, mnp::meccano_attempts), M3::defaults::meccano_attempts);
+  settings.retry_quality = choose_parameter(get_parameter(np, mnp::retry_quality), M3::defaults::retry_quality);
   settings.principal_axes = choose_parameter(get_parameter(np, mnp::principal_axes), true);
   settings.max_level = choose_parameter(get_parameter(np, mnp::max_level), M3::defaults::max_level);
   settings.max_tetrahedra = choose_parameter(get_parameter(np, mnp::max_tetrahedra), M3::defaults::max_tetrahedra);
@@ -205,8 +248,10 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
     return result;
   };
   if(!(settings.tolerance >= 0) || !(settings.relative_tolerance > 0) || settings.max_level < 0 ||
-     settings.max_sweeps < 0 || settings.sliding_sweeps < 0 || (settings.size && !(*settings.size > 0)))
-    return finish(M3::Error_code::INVALID_PARAMETER, "a tolerance, size or limit is out of range");
+     settings.max_sweeps < 0 || settings.sliding_sweeps < 0 || (settings.size && !(*settings.size > 0)) ||
+     !cubes_in_range || !(settings.box_elongation >= 1) || settings.meccano_attempts < 1 ||
+     !(settings.retry_quality <= 1))
+    return finish(M3::Error_code::INVALID_PARAMETER, "a tolerance, size, number of cubes or limit is out of range");
 
   // 1. The input check, on a copy that the method owns (triangulated, outward).
   CGAL::Surface_mesh<K::Point_3> checked;
@@ -245,7 +290,10 @@ Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3
   if(!result.quality.valid())
     return finish(M3::Error_code::INVERTED_TETRAHEDRA,
                   std::to_string(result.quality.inverted) + " inverted and " + std::to_string(result.quality.degenerate) +
-                    " flat tetrahedra are left after the optimization");
+                    " flat tetrahedra are left after the optimization (" + std::to_string(result.inverted_after_mapping) +
+                    " after mapping the boundary, " + std::to_string(result.inverted_after_relocation) +
+                    " after relocating the inner vertices); " +
+                    M3::internal::where_inverted(soup.points, soup.tetrahedra, volume.leaves.vertex_face));
   std::vector<typename C3T3::Vertex_handle> handles;
   if(!M3::internal::tetrahedron_soup_to_c3t3(soup, face_uses, c3t3, &handles))
     return finish(M3::Error_code::OUTPUT_FAILED, "the mesh could not be stored in the C3T3");

@@ -39,7 +39,7 @@ meccano_add_test(test_nested_tetrahedral_mesh)
 meccano_add_test(test_surface_partition)
 meccano_add_test(test_refine_to_surface)
 meccano_add_test(test_untangle_and_smooth)
-meccano_add_test(test_meccano_mesh_3 LARGE "CGALData/*")
+meccano_add_test(test_meccano_mesh_3 LARGE "CGALData/*:Stress/*")
 
 # Runs a program and checks its exit status, its output, and which files it wrote.
 set(MECCANO_EXPECT_RUN "${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake")
@@ -94,7 +94,25 @@ add_test(NAME cli_unreadable_input
 add_test(NAME cli_usage_error
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--tolerance;-1;x.off"
                  -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=usage|tolerance" -P ${MECCANO_EXPECT_RUN})
-set_tests_properties(cli_refused_input_writes_nothing cli_unreadable_input cli_usage_error PROPERTIES LABELS cli)
+add_test(NAME cli_cubes_usage_error
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--cubes;0,1,1;x.off"
+                 -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=--cubes must be three whole numbers" -P ${MECCANO_EXPECT_RUN})
+# A failed run says where it failed and writes its report, but no mesh.
+add_test(NAME cli_failure_writes_its_report_and_no_mesh
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
+                 "-DARGS=${MECCANO_DATA_DIR}/sphere.off;--max-level;6;-o;sphere.mesh;--stats;sphere.json"
+                 -DEXPECTED_STATUS=5 "-DEXPECTED_REGEX=refinement_limit_reached: the boundary is within"
+                 "-DABSENT_FILES=sphere.mesh" "-DPRESENT_FILES=sphere.json"
+                 -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/cli_failure
+                 -P ${MECCANO_EXPECT_RUN})
+# A box meccano of one's own.
+add_test(NAME cli_box_meccano
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
+                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.004;--cubes;2,1,1"
+                 -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=meccano a box of 2 x 1 x 1 cubes.*0 after optimization"
+                 -P ${MECCANO_EXPECT_RUN})
+set_tests_properties(cli_refused_input_writes_nothing cli_unreadable_input cli_usage_error cli_cubes_usage_error
+                     cli_failure_writes_its_report_and_no_mesh cli_box_meccano PROPERTIES LABELS cli)
 
 # Meshing writes every output asked for; the mesh and its parametrization are valid meshes.
 set(MECCANO_CLI_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh)

@@ -6,6 +6,7 @@
 // bad input; named parameters and the visitor; determinism.
 
 #include "meccano_test_data.h"
+#include "stress_shapes.h"
 
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/mesh_quality.h>
@@ -178,6 +179,34 @@ TEST(MeccanoMesh3, OptionsVisitorAndDeterminism)
   EXPECT_EQ(rc.sliding.inverted_before, rc.untangling.inverted_before) << "no sliding phase";
 }
 
+// An elongated solid starts on a box meccano; one can be asked for by hand; the meccanos tried are
+// listed; the options are checked.
+TEST(MeccanoMesh3, BoxMeccanoAndTheMeccanosTried)
+{
+  const Mesh cigar = accepted(ellipsoid(4, 4., 1., 1.));
+  auto m = std::make_unique<Meshed>();
+  m->result = CGAL::meccano_mesh_3(cigar, m->c3t3, M3::parameters::relative_tolerance(0.003));
+  ASSERT_TRUE(m->result.success()) << m->result.message;
+  ASSERT_FALSE(m->result.attempts.empty());
+  EXPECT_EQ(m->result.attempts.front().cubes, (std::array<unsigned, 3>{{4, 1, 1}}));
+  EXPECT_EQ(m->result.placement.cubes, m->result.attempts.back().cubes);
+  const auto boxed = mesh(cigar, 0.003);
+  expect_valid(*boxed, cigar, "cigar", 0.15);
+
+  const Mesh sphere = accepted(icosphere(3));
+  C3T3 c3t3;
+  const auto r = CGAL::meccano_mesh_3(sphere, c3t3,
+                                      M3::parameters::relative_tolerance(0.004).meccano_cubes(std::array<int, 3>{2, 1, 3}));
+  ASSERT_TRUE(r.success()) << r.message;
+  EXPECT_EQ(r.placement.cubes, (std::array<unsigned, 3>{{2, 1, 3}}));
+  ASSERT_EQ(r.attempts.size(), 1u) << "a meccano given by hand is the only one tried";
+  EXPECT_EQ(r.quality.inverted + r.quality.degenerate, 0u);
+  for(const auto& bad : {std::array<int, 3>{0, 1, 1}, std::array<int, 3>{1, 65, 1}, std::array<int, 3>{64, 64, 2}})
+    EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::meccano_cubes(bad)).status, M3::Error_code::INVALID_PARAMETER);
+  EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::meccano_attempts(0)).status, M3::Error_code::INVALID_PARAMETER);
+  EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::box_elongation(0.5)).status, M3::Error_code::INVALID_PARAMETER);
+}
+
 // The full sweeps with the boundary sliding are what raise the mean quality.
 TEST(MeccanoMesh3, SlidingSweepsRaiseTheMeanQuality)
 {
@@ -208,21 +237,15 @@ struct Known_exception
 
 const std::map<std::string, Known_exception>& known_exceptions()
 {
-  static const char* crease = "sharp concave edges: tetrahedra across the crease stay inverted";
-  static const char* thin = "elongated solid on one cube: the harmonic relocation leaves tangles the optimizer keeps";
+  static const char* crease = "sharp concave edges: tetrahedra across the crease stay inverted on every meccano tried";
+  static const char* tangled = "the untangling leaves tangles on every meccano tried";
+  static const char* bend = "bent and elongated: nearly flat tetrahedra in the bend, every box fails in the partition";
   static const char* cad = "sharp edges and corners of a CAD solid flatten the tetrahedra along them";
-  static const char* limbs = "thin limbs and tips: the worst tetrahedra are where a patch is strongly stretched";
   static const std::map<std::string, Known_exception> exceptions = {
-    {"corner.off", {true, 0., crease}},           {"corner_poly.off", {true, 0., crease}},
-    {"corner_with_sharp_edge.off", {true, 0., crease}}, {"cross.off", {true, 0.13, crease}},
-    {"fandisk-box.off", {true, 0.01, crease}},    {"spool.off", {true, 0., crease}},
-    {"oblong.off", {true, 0., thin}},             {"oblong-shuffled.off", {true, 0., thin}},
-    {"u.off", {true, 0., thin}},                  {"cross_quad.off", {false, 0.13, cad}},
-    {"beam.off", {false, 0.05, cad}},             {"horizons-domain.off", {false, 0.12, cad}},
-    {"retinal.off", {false, 0.05, limbs}},        {"dragknob.off", {false, 0.13, cad}},
-    {"hand.off", {false, 0.14, limbs}},           {"homer.off", {false, 0.14, limbs}},
-    {"colored_tetra.ply", {false, 0.13, cad}},    {"tetrahedron.off", {false, 0.14, cad}},
-    {"reference_tetrahedron.off", {false, 0.14, cad}}, {"part.off", {false, 0.11, cad}}};
+    {"spool.off", {true, 0., crease}},         {"oblong.off", {true, 0., tangled}},
+    {"oblong-shuffled.off", {true, 0., tangled}}, {"u.off", {false, 0.00001, bend}},
+    {"cross_quad.off", {false, 0.13, cad}},    {"colored_tetra.ply", {false, 0.13, cad}},
+    {"part.off", {false, 0.11, cad}}};
   return exceptions;
 }
 
@@ -246,5 +269,38 @@ TEST_P(GenusZeroModelMesh, MeshedWithinToleranceAndValid)
 
 INSTANTIATE_TEST_SUITE_P(CGALData, GenusZeroModelMesh, testing::ValuesIn(genus_zero_models()),
                          [](const testing::TestParamInfo<std::string>& info) { return model_test_name(info.param); });
+
+// The stress family (label `large`): solids far from a cube, each meshed valid and within the
+// tolerance with a minimum quality of 0.1, but for the exceptions listed with the floor measured.
+class StressShapeMesh : public testing::TestWithParam<std::size_t>
+{};
+
+const std::vector<Stress_shape>& stress_family()
+{
+  static const std::vector<Stress_shape> shapes = stress_shapes();
+  return shapes;
+}
+
+TEST_P(StressShapeMesh, MeshedWithinToleranceAndValid)
+{
+  const Stress_shape& shape = stress_family()[GetParam()];
+  static const std::map<std::string, Known_exception> exceptions = {
+    {"thin_ears", {false, 0.05, "ears 1/50 of the body thick: the worst tetrahedra are where they join the body"}},
+    {"blob_on_pedestal", {true, 0., "a sharp concave crease: tetrahedra across it stay inverted"}}};
+  const Mesh surface = accepted(shape.soup);
+  const auto m = mesh(surface, 0.001);
+  const auto exception = exceptions.find(shape.name);
+  if(exception == exceptions.end()) return expect_valid(*m, surface, shape.name, 0.1);
+  const Known_exception& e = exception->second;
+  if(e.inverted_left && !m->result.success()) {
+    EXPECT_EQ(m->result.status, M3::Error_code::INVERTED_TETRAHEDRA) << shape.name << ": " << e.reason;
+    EXPECT_EQ(m->c3t3.number_of_cells_in_complex(), 0u) << shape.name;
+    return;
+  }
+  expect_valid(*m, surface, shape.name, e.min_quality_floor);
+}
+
+INSTANTIATE_TEST_SUITE_P(Stress, StressShapeMesh, testing::Range(std::size_t(0), stress_family().size()),
+                         [](const testing::TestParamInfo<std::size_t>& info) { return stress_family()[info.param].name; });
 
 } // namespace

@@ -82,23 +82,29 @@ TEST(NestedMesh, UniformRefinementCountsAndClasses)
   EXPECT_EQ(qualities(b), std::set<double>{0.800000000}) << "type 2";
 }
 
+// A few deep marks per round on random leaves (strongly graded meshes): conforming after every round,
+// and in the Kuhn cube's three similarity classes at the end.
+void expect_random_refinement_in_three_classes(Mesh& m, unsigned seed, int rounds)
+{
+  std::mt19937 random(seed);
+  for(int round = 0; round < rounds && m.number_of_leaves() < 20000; ++round) {
+    std::vector<Index> leaves;
+    m.for_each_leaf([&](Index e) { leaves.push_back(e); });
+    for(int k = 0; k < 6; ++k) m.set_mark(leaves[random() % leaves.size()], 1 + int(random() % 3));
+    m.refine_marked();
+    expect_conforming(m);
+  }
+  EXPECT_GT(m.number_of_leaves(), 5000u);
+  const std::set<double> classes = qualities(m);
+  EXPECT_LE(classes.size(), 3u);
+  for(double q : classes) EXPECT_TRUE(q == 0.755952630 || q == 0.761952505 || q == 0.8) << q;
+}
+
 TEST(NestedMesh, RandomLocalRefinementStaysConformingInThreeClasses)
 {
   for(unsigned seed : {1u, 2u, 3u}) {
     Mesh m;
-    std::mt19937 random(seed);
-    // A few deep marks per round on random leaves: strongly graded meshes.
-    for(int round = 0; round < 40 && m.number_of_leaves() < 20000; ++round) {
-      std::vector<Index> leaves;
-      m.for_each_leaf([&](Index e) { leaves.push_back(e); });
-      for(int k = 0; k < 6; ++k) m.set_mark(leaves[random() % leaves.size()], 1 + int(random() % 3));
-      m.refine_marked();
-      expect_conforming(m);
-    }
-    EXPECT_GT(m.number_of_leaves(), 5000u);
-    const std::set<double> classes = qualities(m);
-    EXPECT_LE(classes.size(), 3u);
-    for(double q : classes) EXPECT_TRUE(q == 0.755952630 || q == 0.761952505 || q == 0.8) << q;
+    expect_random_refinement_in_three_classes(m, seed, 40);
   }
 }
 
@@ -193,6 +199,33 @@ TEST(NestedMesh, BoxMeccano)
     if(random() % 4 == 0) m.set_mark(e, 2);
   m.refine_marked();
   expect_conforming(m);
+}
+
+// A block of 3 x 2 x 1 unit cells (a box meccano): the cells' Kuhn tetrahedra match across the cells,
+// and random local refinement stays conforming in the cube's three similarity classes.
+TEST(NestedMesh, BlockOfCubesStaysConformingInThreeClasses)
+{
+  Mesh m({3., 2., 1.}, {3, 2, 1});
+  EXPECT_EQ(m.number_of_leaves(), 36u);
+  EXPECT_EQ(m.number_of_vertices(), 24u);
+  expect_conforming(m);
+  std::size_t boundary_faces = 0;
+  m.for_each_leaf([&](Index e) {
+    for(int f = 0; f < 4; ++f) boundary_faces += m.element(e).neighbors[f] == Mesh::none;
+  });
+  EXPECT_EQ(boundary_faces, 4u * (6 + 3 + 2)); // two triangles per unit square of the box's faces
+  expect_random_refinement_in_three_classes(m, 7, 30);
+  // A block with cells of other sizes (1/3 and 1/5 of the unit box) stays conforming too.
+  Mesh unit({1., 1., 1.}, {3, 1, 5});
+  unit.refine_uniformly(5);
+  std::mt19937 random(7);
+  std::vector<Index> leaves;
+  unit.for_each_leaf([&](Index e) { leaves.push_back(e); });
+  for(Index e : leaves)
+    if(random() % 5 == 0) unit.set_mark(e, 3);
+  unit.refine_marked();
+  expect_conforming(unit, /* exact_volume = */ false);
+  EXPECT_THROW(Mesh({1., 1., 1.}, {0, 1, 1}), std::length_error);
 }
 
 // The element array grows by realloc (internal::Growing_array): copies and moves must be deep and whole.

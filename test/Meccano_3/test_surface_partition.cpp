@@ -9,11 +9,13 @@
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/Meccano_placement.h>
 #include <CGAL/Meccano_3/Surface_partition.h>
+#include <CGAL/Meccano_3/parameters.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 
 #include <gtest/gtest.h>
 
+#include <numeric>
 #include <random>
 
 namespace {
@@ -124,6 +126,65 @@ TEST(SurfacePartition, GeneratedShapes)
   expect_partition_and_maps(accepted(ellipsoid(4, 3., 1., 0.5)), "ellipsoid");
   expect_partition_and_maps(accepted(star_blob(4)), "star blob");
   expect_partition_and_maps(accepted(box(6)), "box");
+}
+
+// A capsule of aspect 1:10 on a box of 10 x 1 x 1 cells: the patches' areas follow the box's faces
+// (the ends 1, the sides 10), where the cube's partition gives each end a large share of the sides.
+TEST(SurfacePartition, BoxPatchesFollowTheFaceAreas)
+{
+  const Mesh m = accepted(straight_tube(18., 1., 1.));
+  const M3::Meccano_placement placement = M3::place_meccano<K>(m);
+  EXPECT_NEAR(placement.extents[0] / placement.extents[1], 10., 0.1);
+  const std::array<unsigned, 3> cubes = M3::meccano_cubes_for(placement.extents, M3::defaults::box_elongation);
+  ASSERT_EQ(cubes, (std::array<unsigned, 3>{{10, 1, 1}}));
+  const Arrays a = arrays_of(m);
+  M3::Partition_options options;
+  options.axes = placement.axes;
+  options.face_areas = {1., 10., 10.};
+  M3::Surface_partition partition;
+  const M3::Partition_report report = M3::partition_surface(a.points, a.triangles, partition, options);
+  ASSERT_EQ(report.status, M3::Error_code::SUCCESS) << report.message;
+  std::array<double, 7> area{};
+  for(std::size_t t = 0; t < partition.triangles.size(); ++t) {
+    const auto& v = partition.triangles[t];
+    area[partition.patch[t]] += 0.5 * norm(cross(partition.points[v[1]] - partition.points[v[0]],
+                                                 partition.points[v[2]] - partition.points[v[0]]));
+  }
+  // Each end a face of area 1 out of 42; each side 10 of 42.
+  const double total = std::accumulate(area.begin(), area.end(), 0.);
+  for(int f = 1; f <= 6; ++f) {
+    const double wanted = (f <= 2 ? 1. : 10.) / 42.;
+    EXPECT_GT(area[f] / total, 0.5 * wanted) << "patch " << f;
+    EXPECT_LT(area[f] / total, 2. * wanted) << "patch " << f;
+  }
+  EXPECT_GT(report.balance, 0.5);
+  EXPECT_GT(report.stretch[0], 1.) << "the ends' cones on the flowed sphere narrowed";
+}
+
+TEST(MeccanoPlacement, BoxesForElongatedSolids)
+{
+  const double elongation = M3::defaults::box_elongation;
+  EXPECT_EQ(M3::meccano_cubes_for({1., 1., 1.}, elongation), (std::array<unsigned, 3>{{1, 1, 1}}));
+  EXPECT_EQ(M3::meccano_cubes_for({2.9, 1., 1.}, elongation), (std::array<unsigned, 3>{{1, 1, 1}}));
+  EXPECT_EQ(M3::meccano_cubes_for({1., 5., 1.}, elongation), (std::array<unsigned, 3>{{1, 5, 1}}));
+  // A flat blade: two cells across, one through the thickness.
+  EXPECT_EQ(M3::meccano_cubes_for({10., 2., 0.3}, elongation), (std::array<unsigned, 3>{{10, 2, 1}}));
+  // A flat disc is not elongated; at most 16 cells along an axis.
+  EXPECT_EQ(M3::meccano_cubes_for({5., 5., 1.}, elongation), (std::array<unsigned, 3>{{1, 1, 1}}));
+  EXPECT_EQ(M3::meccano_cubes_for({100., 1., 1.}, elongation), (std::array<unsigned, 3>{{16, 1, 1}}));
+  // The candidates: the first choice, the cube, the box of the extents, then small blocks along the
+  // longest axes, none twice.
+  const auto c = M3::meccano_candidates({1., 3., 2.}, elongation, 10);
+  const std::vector<std::array<unsigned, 3>> expected{{{1, 1, 1}}, {{1, 3, 2}}, {{1, 2, 1}}, {{1, 2, 2}}, {{2, 3, 2}}};
+  EXPECT_EQ(c, expected);
+  EXPECT_EQ(M3::meccano_candidates({1., 3., 2.}, elongation, 2).size(), 2u);
+  // A box and its point of the solid: the cells' edge `size` along each axis.
+  M3::Meccano_placement p;
+  p.cubes = {3, 1, 2};
+  p.size = 2.;
+  EXPECT_EQ(p.to_solid({1., 1., 1.}), (std::array<double, 3>{{3., 1., 2.}}));
+  EXPECT_EQ(p.face_cells(0), 2.);
+  EXPECT_EQ(p.face_cells(2), 3.);
 }
 
 TEST(SurfacePartition, ChecksRefuseIncompatibleLabels)

@@ -5,6 +5,7 @@
 
 #include <CGAL/Meccano_3/mesh_quality.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
+#include <CGAL/Meccano_3/untangle_globally.h>
 
 #include <gtest/gtest.h>
 
@@ -125,6 +126,71 @@ TEST(UntangleAndSmooth, HighPowerRaisesTheMinimum)
   const auto r6 = M3::untangle_and_smooth(p6, g.tetrahedra, g.freedom(), options);
   EXPECT_GT(r1.min_quality_after, r1.min_quality_before);
   EXPECT_GE(r6.min_quality_after, r1.min_quality_after);
+}
+
+// The global untangler's energy has the gradient it computes (central differences), tangled or not.
+TEST(UntangleGlobally, EnergyGradientMatchesFiniteDifferences)
+{
+  Grid g(3);
+  const std::vector<Vec3> reference = g.points;
+  g.shake_inner_vertices(3, 0.9);
+  std::vector<int> unknown(g.points.size(), -1);
+  std::vector<std::uint32_t> free_vertices, region;
+  for(std::uint32_t v = 0; v < g.points.size(); ++v)
+    if(!g.boundary[v]) {
+      unknown[v] = int(free_vertices.size());
+      free_vertices.push_back(v);
+    }
+  for(std::uint32_t t = 0; t < g.tetrahedra.size(); ++t) region.push_back(t);
+  ASSERT_GT(quality(g.points, g.tetrahedra).inverted, 0u);
+  M3::internal::Foldover_free_energy energy(g.tetrahedra, reference, region, unknown, 0.5);
+  for(double epsilon : {1., 0.1, 1e-3}) {
+    energy.epsilon = epsilon;
+    std::vector<double> gradient(3 * free_vertices.size(), 0.);
+    const double e0 = energy(g.points, &gradient);
+    EXPECT_TRUE(std::isfinite(e0) && e0 > 0);
+    for(std::size_t i = 0; i < free_vertices.size(); ++i)
+      for(int k = 0; k < 3; ++k) {
+        auto p = g.points;
+        const double h = 1e-6;
+        p[free_vertices[i]][k] += h;
+        const double plus = energy(p, nullptr);
+        p[free_vertices[i]][k] -= 2 * h;
+        const double minus = energy(p, nullptr);
+        const double numeric = (plus - minus) / (2 * h);
+        EXPECT_NEAR(gradient[3 * i + k], numeric, 1e-5 * std::max(1., std::abs(numeric))) << "epsilon " << epsilon;
+      }
+  }
+}
+
+// Tangles left in a grid are removed by moving all the free vertices around them at once; the fixed
+// vertices and the vertices outside the region stay where they are.
+TEST(UntangleGlobally, UntanglesAShakenGrid)
+{
+  for(unsigned seed : {11u, 12u, 13u}) {
+    Grid g(6);
+    const std::vector<Vec3> reference = g.points;
+    g.shake_inner_vertices(seed, 0.9);
+    const auto before = quality(g.points, g.tetrahedra);
+    ASSERT_GT(before.inverted, 50u);
+    const auto start = g.points;
+    M3::Global_untangling_options options;
+    options.rings = 1;
+    const M3::Global_untangling_report r = M3::untangle_globally(g.points, g.tetrahedra, g.freedom(), reference, options);
+    EXPECT_EQ(r.inverted_before, before.inverted);
+    EXPECT_EQ(r.inverted_after, 0u) << "seed " << seed;
+    EXPECT_GT(r.min_determinant, 0.);
+    const auto after = quality(g.points, g.tetrahedra);
+    EXPECT_EQ(after.inverted + after.degenerate, 0u) << "seed " << seed;
+    for(std::size_t v = 0; v < g.points.size(); ++v)
+      if(g.boundary[v]) EXPECT_EQ(g.points[v], start[v]);
+  }
+  // A valid mesh is left as it is.
+  Grid valid(3);
+  const auto points = valid.points;
+  const auto r = M3::untangle_globally(valid.points, valid.tetrahedra, valid.freedom(), points);
+  EXPECT_EQ(r.inverted_before, 0u);
+  EXPECT_EQ(valid.points, points);
 }
 
 // A smooth, valid distortion of the whole grid is what Gauss-Seidel smoothing undoes slowly; over-

@@ -20,30 +20,80 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 namespace CGAL {
 namespace Meccano_3 {
 
 /// \ingroup PkgMeccano3Ref
-/// A cube in the solid: the unit cube [0,1]^3 of the meccano's coordinates maps to
-/// `center + sum_i (u_i - 1/2) size axes[i]`.
+/// A cube or a box in the solid: the meccano. The box is a block of `cubes[0]` x `cubes[1]` x `cubes[2]`
+/// cells of edge `size`; its coordinates are those of the unit cube [0,1]^3 scaled to the block, so
+/// that u in [0,1]^3 maps to `center + sum_i (u_i - 1/2) size cubes[i] axes[i]`.
 struct Meccano_placement
 {
   using Vector = std::array<double, 3>;
   Vector center{0., 0., 0.};
   std::array<Vector, 3> axes{{{1., 0., 0.}, {0., 1., 0.}, {0., 0., 1.}}}; ///< orthonormal, right-handed
-  double size = 1.;                 ///< edge length
+  double size = 1.;                 ///< edge length of a cell
   double clearance = 0.;            ///< distance from the centre to the surface
+  std::array<unsigned, 3> cubes{{1, 1, 1}}; ///< cells along each axis: {1, 1, 1} for the cube
+  Vector extents{0., 0., 0.};       ///< the solid's extent along each axis
 
   /// The point of the solid's space at meccano coordinates `u` in [0,1]^3.
   Vector to_solid(const Vector& u) const
   {
     Vector p = center;
     for(int i = 0; i < 3; ++i)
-      for(int k = 0; k < 3; ++k) p[k] += (u[i] - 0.5) * size * axes[i][k];
+      for(int k = 0; k < 3; ++k) p[k] += (u[i] - 0.5) * size * cubes[i] * axes[i][k];
     return p;
   }
+
+  /// The area of the meccano's face of axis `axis` in cells (1 for each face of the cube).
+  double face_cells(int axis) const { return double(cubes[(axis + 1) % 3]) * cubes[(axis + 2) % 3]; }
 };
+
+/// \ingroup PkgMeccano3Ref
+/// The cells of a box meccano for a solid of the given extents along the meccano's axes: the cube
+/// ({1, 1, 1}) unless the longest extent is at least `elongation` times the middle one. Otherwise the
+/// cells' edge is the shortest extent, or half the middle one for a flat solid (a blade gets two cells
+/// across, one through its thickness), and each axis gets its extent over that edge, rounded, from 1
+/// to `max_cells` cells.
+inline std::array<unsigned, 3> meccano_cubes_for(const std::array<double, 3>& extents, double elongation,
+                                                 unsigned max_cells = 16)
+{
+  std::array<double, 3> e = extents;
+  std::sort(e.begin(), e.end());
+  std::array<unsigned, 3> cubes{{1, 1, 1}};
+  if(!(e[0] > 0) || !(e[2] >= elongation * e[1])) return cubes;
+  const double edge = std::max(e[0], 0.5 * e[1]);
+  for(int i = 0; i < 3; ++i)
+    cubes[i] = static_cast<unsigned>(std::clamp(std::round(extents[i] / edge), 1., double(max_cells)));
+  return cubes;
+}
+
+/// \ingroup PkgMeccano3Ref
+/// The meccanos that `meccano_mesh_3()` tries in turn for a solid of the given extents, at most
+/// `count` of them and none twice: `meccano_cubes_for(extents, elongation)`, the cube, the box of
+/// `meccano_cubes_for(extents, 1)`, then blocks of 2 x 1 x 1, 2 x 2 x 1 and 3 x 2 x 2 cells along the
+/// axes from the longest extent down. Where a partition, a face map or the untangling fails on one
+/// meccano, another often succeeds: the patches and the tetrahedra are different.
+inline std::vector<std::array<unsigned, 3>> meccano_candidates(const std::array<double, 3>& extents, double elongation,
+                                                               int count)
+{
+  std::array<int, 3> rank{0, 1, 2}; // axes by decreasing extent
+  std::stable_sort(rank.begin(), rank.end(), [&](int a, int b) { return extents[a] > extents[b]; });
+  std::vector<std::array<unsigned, 3>> candidates{meccano_cubes_for(extents, elongation), {{1, 1, 1}},
+                                                  meccano_cubes_for(extents, 1.)};
+  for(const std::array<unsigned, 3>& by_rank : {std::array<unsigned, 3>{{2, 1, 1}}, {{2, 2, 1}}, {{3, 2, 2}}}) {
+    std::array<unsigned, 3> cubes;
+    for(int i = 0; i < 3; ++i) cubes[rank[i]] = by_rank[i];
+    candidates.push_back(cubes);
+  }
+  std::vector<std::array<unsigned, 3>> distinct;
+  for(const auto& c : candidates)
+    if(int(distinct.size()) < count && std::find(distinct.begin(), distinct.end(), c) == distinct.end()) distinct.push_back(c);
+  return distinct;
+}
 
 namespace internal {
 
@@ -94,6 +144,22 @@ std::array<Vec3, 3> principal_axes(const TriangleMesh& tm, VPM vpm)
   return axes;
 }
 
+// The extent of the surface's vertices along each of the (unit) axes.
+template <class TriangleMesh>
+std::array<double, 3> extents_along(const TriangleMesh& tm, const std::array<Vec3, 3>& axes)
+{
+  std::array<double, 3> low{INFINITY, INFINITY, INFINITY}, high{-INFINITY, -INFINITY, -INFINITY};
+  for(auto v : vertices(tm)) {
+    const auto q = get(CGAL::vertex_point, tm, v);
+    const Vec3 p{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+    for(int i = 0; i < 3; ++i) {
+      low[i] = std::min(low[i], dot(axes[i], p));
+      high[i] = std::max(high[i], dot(axes[i], p));
+    }
+  }
+  return {high[0] - low[0], high[1] - low[1], high[2] - low[2]};
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeccano3Ref
@@ -101,7 +167,8 @@ std::array<Vec3, 3> principal_axes(const TriangleMesh& tm, VPM vpm)
 /// inside point farthest from the surface (a grid over the bounding box, then two finer grids around
 /// the best point); its size that of the largest cube with that centre whose circumscribed sphere is
 /// inside; its axes the solid's principal axes when `principal_axes` is true and the coordinate axes
-/// otherwise. A centre outside the solid gives a size of 0.
+/// otherwise; `extents` the solid's extents along them. The result is a cube (`cubes` {1, 1, 1}): the
+/// caller may make it a box. A centre outside the solid gives a size of 0.
 template <class K, class TriangleMesh>
 Meccano_placement place_meccano(const TriangleMesh& tm, bool principal_axes = true,
                                 const std::array<double, 3>* center = nullptr, int grid = 12)
@@ -147,6 +214,7 @@ Meccano_placement place_meccano(const TriangleMesh& tm, bool principal_axes = tr
   placement.clearance = best > 0 ? std::sqrt(best) : 0.;
   placement.size = 2. * placement.clearance / std::sqrt(3.);
   if(principal_axes) placement.axes = internal::principal_axes(tm, get(CGAL::vertex_point, tm));
+  placement.extents = internal::extents_along(tm, placement.axes);
   return placement;
 }
 

@@ -15,9 +15,11 @@
 #include <CGAL/Meccano_3/refine_to_surface.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
+#include <CGAL/Meccano_3/untangle_globally.h>
 #include <CGAL/Meccano_3/volume_map.h>
 
 #include <array>
+#include <vector>
 #include <string>
 
 namespace CGAL {
@@ -48,7 +50,19 @@ inline const char* stage_name(Meccano_stage s)
 }
 
 /// \ingroup PkgMeccano3Ref
-/// The status of a run and the figures of every stage that ran.
+/// One meccano tried by `meccano_mesh_3()`: its cells, how it ended and the minimum quality reached.
+struct Meccano_attempt
+{
+  std::array<unsigned, 3> cubes{{1, 1, 1}};
+  Error_code status = Error_code::SUCCESS;
+  std::string message;
+  double min_quality = 0; ///< of the optimized mesh, 0 when it is not valid
+  double seconds = 0;
+};
+
+/// \ingroup PkgMeccano3Ref
+/// The status of a run and the figures of every stage that ran: those of the meccano kept (the first
+/// one tried when none gave a valid mesh), with every meccano tried in `attempts`.
 struct Meccano_result
 {
   Error_code status = Error_code::SUCCESS;
@@ -56,6 +70,7 @@ struct Meccano_result
 
   Surface_diagnosis input;
   Meccano_placement placement;
+  std::vector<Meccano_attempt> attempts; ///< the meccanos tried, in order
   Partition_report partition;
   Face_map_report face_maps;
   double tolerance = 0;                 ///< absolute, in the surface's units
@@ -67,6 +82,7 @@ struct Meccano_result
   Relocation_report relocation;
   Untangling_report untangling;        ///< with the boundary fixed
   Untangling_report sliding;           ///< with the boundary sliding on the surface
+  std::vector<Global_untangling_report> global_untangling; ///< each run of the global untangler
   int repair_rounds = 0;               ///< local bisections of tetrahedra left inverted
   std::size_t repaired_tetrahedra = 0;
   Mesh_quality quality;                ///< of the final mesh

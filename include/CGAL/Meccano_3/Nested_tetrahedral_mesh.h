@@ -1,7 +1,8 @@
 // Copyright (c) 2026 The Meccano_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The nested tetrahedral mesh of the meccano: the Kuhn subdivision of a box in six tetrahedra,
+// The nested tetrahedral mesh of the meccano: the Kuhn subdivision of a box (one cell or a block of
+// cells) in six tetrahedra per cell,
 // refined by Kossaczky's conforming recursive bisection (ALBERTA's rules) and coarsened by its exact
 // inverse. The whole refinement tree is kept in flat arrays with 32-bit indices, so that the sequence
 // of meshes stays nested and the mesh can be refined again later.
@@ -22,7 +23,7 @@ namespace CGAL {
 namespace Meccano_3 {
 
 /// \ingroup PkgMeccano3Ref
-/// A conforming tetrahedral mesh of the box [0,a]x[0,b]x[0,c] obtained from the six Kuhn tetrahedra by
+/// A conforming tetrahedral mesh of the box [0,a]x[0,b]x[0,c] obtained from Kuhn tetrahedra by
 /// Kossaczky bisection, with its refinement tree.
 ///
 /// Every element (leaf or not) has a local vertex order (v0, v1, v2, v3) whose refinement edge is v0v1,
@@ -47,7 +48,7 @@ public:
   {
     std::array<Index, 4> vertices;  ///< local order; the refinement edge is vertices[0] vertices[1]
     std::array<Index, 4> neighbors; ///< across the face opposite each vertex, `none` on the boundary (valid for leaves)
-    Index parent;                   ///< `none` for the six roots
+    Index parent;                   ///< `none` for the roots (the Kuhn tetrahedra of the cells)
     Index first_child;              ///< `none` for a leaf; the second child is first_child + 1
     std::uint8_t type;
     std::uint8_t level;
@@ -55,24 +56,40 @@ public:
     std::uint8_t flags;             ///< bit 0: (v0, v1, v2, v3) is negatively oriented; bit 1: free slot
   };
 
-  /// The six Kuhn tetrahedra of the box [0,extent[0]] x [0,extent[1]] x [0,extent[2]], all of type 0,
-  /// around the main diagonal from the origin to the opposite corner.
-  explicit Nested_tetrahedral_mesh(const Point& extent = {1., 1., 1.}) : extent_(extent)
+  /// The box [0,extent[0]] x [0,extent[1]] x [0,extent[2]] as a block of `cubes[0]` x `cubes[1]` x
+  /// `cubes[2]` cells, each in the six Kuhn tetrahedra around its main diagonal from its lowest corner to
+  /// its highest, all of type 0. The cells are translates of one another, so the tetrahedra match
+  /// across the cells' faces and Kossaczky bisection keeps its three similarity classes (a box meccano).
+  /// Vertex `i + (n0 + 1) (j + (n1 + 1) k)` is the grid point (i, j, k); the elements are listed cell
+  /// by cell in the same order, six per cell.
+  explicit Nested_tetrahedral_mesh(const Point& extent = {1., 1., 1.}, const std::array<Index, 3>& cubes = {1, 1, 1})
+    : extent_(extent)
   {
-    for(int i = 0; i < 8; ++i)
-      points_.push_back({(i & 1) ? extent[0] : 0., (i & 2) ? extent[1] : 0., (i & 4) ? extent[2] : 0.});
-    live_vertices_ = 8;
-    // For each permutation (i, j, k) of the axes: (0, e_i + e_j + e_k, e_i + e_j, e_i).
+    if(cubes[0] < 1 || cubes[1] < 1 || cubes[2] < 1 ||
+       double(cubes[0]) * cubes[1] * cubes[2] > double(none) / 64)
+      throw std::length_error("Nested_tetrahedral_mesh: the number of cubes is out of range");
+    const Index n0 = cubes[0] + 1, n1 = cubes[1] + 1;
+    auto grid = [&](Index i, Index j, Index k) { return i + n0 * (j + n1 * k); };
+    for(Index k = 0; k <= cubes[2]; ++k)
+      for(Index j = 0; j <= cubes[1]; ++j)
+        for(Index i = 0; i <= cubes[0]; ++i)
+          points_.push_back({extent[0] * i / cubes[0], extent[1] * j / cubes[1], extent[2] * k / cubes[2]});
+    live_vertices_ = points_.size();
+    // For each permutation (i, j, k) of the axes: (0, e_i + e_j + e_k, e_i + e_j, e_i) from the cell's corner.
     static const int permutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-    for(const auto& p : permutations) {
-      Element e{};
-      e.vertices = {0u, 7u, Index((1 << p[0]) | (1 << p[1])), Index(1 << p[0])};
-      e.neighbors = {none, none, none, none};
-      e.parent = e.first_child = none;
-      e.flags = orientation(e.vertices) < 0 ? negative_flag : 0;
-      elements_.push_back(e);
-    }
-    leaves_ = 6;
+    for(Index k = 0; k < cubes[2]; ++k)
+      for(Index j = 0; j < cubes[1]; ++j)
+        for(Index i = 0; i < cubes[0]; ++i)
+          for(const auto& p : permutations) {
+            auto corner = [&](int bits) { return grid(i + (bits & 1), j + (bits >> 1 & 1), k + (bits >> 2 & 1)); };
+            Element e{};
+            e.vertices = {corner(0), corner(7), corner((1 << p[0]) | (1 << p[1])), corner(1 << p[0])};
+            e.neighbors = {none, none, none, none};
+            e.parent = e.first_child = none;
+            e.flags = orientation(e.vertices) < 0 ? negative_flag : 0;
+            elements_.push_back(e);
+          }
+    leaves_ = roots_ = static_cast<Index>(elements_.size());
     connect_roots();
   }
 
@@ -81,6 +98,8 @@ public:
   const Point& extent() const { return extent_; }
   std::size_t number_of_elements() const { return elements_.size() - 2 * free_pairs_.size(); }
   std::size_t number_of_leaves() const { return leaves_; }
+  /// The roots are the elements 0 .. number_of_roots() - 1: six Kuhn tetrahedra per cell of the box.
+  Index number_of_roots() const { return roots_; }
   std::size_t number_of_vertices() const { return live_vertices_; }
   /// One past the largest element index (indices of coarsened elements are free slots below it).
   std::size_t element_index_end() const { return elements_.size(); }
@@ -294,22 +313,25 @@ private:
     return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
 
-  // Face adjacency of the six roots, by matching their vertex triples.
+  // Face adjacency of the roots, by matching their sorted vertex triples.
   void connect_roots()
   {
-    for(Index e = 0; e < 6; ++e)
-      for(int f = 0; f < 4; ++f)
-        for(Index g = 0; g < 6; ++g) {
-          if(g == e) continue;
-          int shared = 0;
-          for(int k = 0; k < 4; ++k) {
-            if(k == f) continue;
-            if(std::find(elements_[g].vertices.begin(), elements_[g].vertices.end(), elements_[e].vertices[k]) !=
-               elements_[g].vertices.end())
-              ++shared;
-          }
-          if(shared == 3) elements_[e].neighbors[f] = g;
-        }
+    std::vector<std::pair<std::array<Index, 3>, Index>> faces; // (sorted face, 4 element + local face)
+    for(Index e = 0; e < elements_.size(); ++e)
+      for(Index f = 0; f < 4; ++f) {
+        std::array<Index, 3> t;
+        for(Index k = 0, n = 0; k < 4; ++k)
+          if(k != f) t[n++] = elements_[e].vertices[k];
+        std::sort(t.begin(), t.end());
+        faces.push_back({t, 4 * e + f});
+      }
+    std::sort(faces.begin(), faces.end());
+    for(std::size_t i = 0; i + 1 < faces.size(); ++i)
+      if(faces[i].first == faces[i + 1].first) {
+        const Index a = faces[i].second, b = faces[i + 1].second;
+        elements_[a / 4].neighbors[a % 4] = b / 4;
+        elements_[b / 4].neighbors[b % 4] = a / 4;
+      }
   }
 
   bool has_refinement_edge(Index e, Index a, Index b) const
@@ -507,6 +529,7 @@ private:
   std::vector<bool> vertex_free_; // empty until the first coarsening
   std::vector<Index> worklist_, ring_;
   std::size_t leaves_ = 0, live_vertices_ = 0, bisections_ = 0;
+  Index roots_ = 0;
   Point extent_;
 };
 

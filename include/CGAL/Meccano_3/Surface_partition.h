@@ -66,6 +66,13 @@ struct Partition_options
   int rotation_candidates = 64;
   /// The cube's axes in the input's frame (the first rotation tried).
   std::array<std::array<double, 3>, 3> axes{{{1., 0., 0.}, {0., 1., 0.}, {0., 0., 1.}}};
+  /// The areas of the meccano's faces along each axis, relative to one another (a box's rectangles;
+  /// equal for the cube). When they differ, the labelling box on the flowed sphere is stretched along
+  /// each axis until the patches' areas on the surface are in these proportions, and the rotations
+  /// are ranked by their balance against them.
+  std::array<double, 3> face_areas{{1., 1., 1.}};
+  /// Rounds of that stretching.
+  int area_fitting_rounds = 12;
 };
 
 /// \ingroup PkgMeccano3Ref
@@ -82,7 +89,8 @@ struct Partition_report
   double roundness = 0;
   int rotations_tried = 0;
   std::size_t relabelled_triangles = 0; ///< moved to a neighbouring patch by the repairs
-  double balance = 0;                ///< smallest over largest patch area
+  double balance = 0;                ///< smallest over largest patch area, relative to its face's area
+  std::array<double, 3> stretch{{1., 1., 1.}}; ///< of the labelling box along each axis (1 for the cube)
   Partition_check check;
   double seconds_flow = 0, seconds_labels = 0;
 };
@@ -129,13 +137,15 @@ inline void subdivide(Triangle_surface& s)
   s.build_adjacency();
 }
 
-inline std::uint8_t label_of_direction(const std::array<Vec3, 3>& axes, const Vec3& d)
+// The face of the box of half-extents `stretch` along `axes` that the ray of direction d meets.
+inline std::uint8_t label_of_direction(const std::array<Vec3, 3>& axes, const Vec3& d,
+                                       const std::array<double, 3>& stretch = {1., 1., 1.})
 {
   int best = 0;
   double best_value = -1;
   double sign = 1;
   for(int k = 0; k < 3; ++k) {
-    const double c = dot(axes[k], d);
+    const double c = dot(axes[k], d) / stretch[k];
     if(std::abs(c) > best_value) {
       best_value = std::abs(c);
       best = k;
@@ -552,7 +562,8 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
   }
 
   // Rotations of the cube: the given axes, then turned about directions spread over the sphere.
-  std::vector<std::array<Vec3, 3>> rotations{options.axes};
+  const std::array<Vec3, 3>& base = options.axes;
+  std::vector<std::array<Vec3, 3>> rotations{base};
   const double golden = 3.14159265358979323846 * (3. - std::sqrt(5.));
   for(int i = 1; i < options.rotation_candidates; ++i) {
     const double z = 1. - 2. * (i + 0.5) / options.rotation_candidates, r = std::sqrt(1. - z * z);
@@ -560,21 +571,41 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
     const double angle = (15. + 30. * (i % 3)) * 3.14159265358979323846 / 180.;
     std::array<Vec3, 3> axes;
     for(int a = 0; a < 3; ++a) { // Rodrigues' rotation of each axis about k
-      const Vec3& v = options.axes[a];
+      const Vec3& v = base[a];
       axes[a] = std::cos(angle) * v + std::sin(angle) * cross(k, v) + ((1 - std::cos(angle)) * dot(k, v)) * k;
     }
     rotations.push_back(axes);
   }
   auto labels_for = [&](const std::array<Vec3, 3>& axes) {
     std::vector<std::uint8_t> label(s.triangles.size());
-    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = label_of_direction(axes, direction[f]);
+    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = label_of_direction(axes, direction[f], report.stretch);
     return label;
   };
-  auto balance_of = [&](const std::vector<std::uint8_t>& label) {
+  auto axis_areas = [&](const std::vector<std::uint8_t>& label) {
     std::array<double, 6> a{};
     for(std::uint32_t f = 0; f < label.size(); ++f) a[label[f] - 1] += area[f];
+    return a;
+  };
+  auto balance_of = [&](const std::vector<std::uint8_t>& label) {
+    std::array<double, 6> a = axis_areas(label);
+    for(int i = 0; i < 6; ++i) a[i] /= options.face_areas[face_axis(i + 1)];
     return *std::min_element(a.begin(), a.end()) / *std::max_element(a.begin(), a.end());
   };
+  // A box: the labelling box stretched along the axes whose faces are too small on the surface.
+  const auto& target = options.face_areas;
+  if(target[0] != target[1] || target[1] != target[2])
+    for(int round = 0; round < options.area_fitting_rounds; ++round) {
+      const std::array<double, 6> a = axis_areas(labels_for(base));
+      const double total = std::accumulate(a.begin(), a.end(), 0.), target_total = target[0] + target[1] + target[2];
+      for(int k = 0; k < 3; ++k) {
+        const double share = (a[2 * k] + a[2 * k + 1]) / total, wanted = target[k] / target_total;
+        // A face too small on the surface gets a wider cone of directions: its half-extent shrinks.
+        report.stretch[k] *= std::clamp(std::sqrt(std::max(share, 1e-6) / wanted), 0.5, 2.);
+      }
+      const double mean = std::cbrt(report.stretch[0] * report.stretch[1] * report.stretch[2]);
+      for(double& x : report.stretch) x /= mean;
+    }
+
   std::vector<std::pair<double, int>> order;
   for(int i = 0; i < int(rotations.size()); ++i) order.emplace_back(-balance_of(labels_for(rotations[i])), i);
   std::stable_sort(order.begin(), order.end());

@@ -14,6 +14,7 @@
 #include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <CGAL/AABB_traits.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Kernel_traits.h>
@@ -32,6 +33,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -330,6 +333,59 @@ double two_sided_Hausdorff_distance(const PointRange& points, const TriangleRang
   return (std::max)(internal::max_distance_to_mesh(on_boundary, surface),
                     internal::max_distance_to_mesh(on_surface, boundary));
 }
+
+namespace internal {
+
+// Where the tetrahedra that are not positively oriented lie, in words: their bounding box, how many
+// of their vertices are on the boundary (`vertex_face`, the cube face of each vertex, 0 inside) and
+// the cube faces those touch.
+inline const CGAL::Epick::Point_3 as_exact_point(const Vec3& p) { return {p[0], p[1], p[2]}; }
+template <class Point>
+const Point& as_exact_point(const Point& p) { return p; }
+
+template <class Point>
+std::string where_inverted(const std::vector<Point>& points, const std::vector<std::array<std::uint32_t, 4>>& tetrahedra,
+                           const std::vector<std::uint8_t>& vertex_face)
+{
+  auto at = [&](std::uint32_t v) { return as_exact_point(points[v]); };
+  std::array<double, 3> low{INFINITY, INFINITY, INFINITY}, high{-INFINITY, -INFINITY, -INFINITY};
+  std::array<std::size_t, 5> by_boundary_vertices{};
+  std::array<bool, 7> faces{};
+  std::size_t count = 0;
+  for(const auto& t : tetrahedra) {
+    if(CGAL::orientation(at(t[0]), at(t[1]), at(t[2]), at(t[3])) == CGAL::POSITIVE) continue;
+    ++count;
+    int on_boundary = 0;
+    for(std::uint32_t v : t) {
+      for(int k = 0; k < 3; ++k) {
+        low[k] = std::min(low[k], CGAL::to_double(points[v][k]));
+        high[k] = std::max(high[k], CGAL::to_double(points[v][k]));
+      }
+      if(vertex_face[v]) {
+        ++on_boundary;
+        faces[vertex_face[v]] = true;
+      }
+    }
+    ++by_boundary_vertices[on_boundary];
+  }
+  if(count == 0) return "none is left";
+  std::ostringstream text;
+  text.precision(6);
+  text << "they lie in [" << low[0] << ", " << high[0] << "] x [" << low[1] << ", " << high[1] << "] x [" << low[2]
+       << ", " << high[2] << "]; by vertices on the surface (0 to 4):";
+  for(std::size_t b : by_boundary_vertices) text << " " << b;
+  text << "; cube faces touched:";
+  bool any = false;
+  for(int f = 1; f <= 6; ++f)
+    if(faces[f]) {
+      text << " " << f;
+      any = true;
+    }
+  if(!any) text << " none";
+  return text.str();
+}
+
+} // namespace internal
 
 } // namespace Meccano_3
 } // namespace CGAL

@@ -26,6 +26,10 @@ namespace internal_np {
   X(meccano_center)                                                                                   \
   X(meccano_size)                                                                                     \
   X(meccano_axes)                                                                                     \
+  X(meccano_cubes)                                                                                    \
+  X(box_elongation)                                                                                   \
+  X(meccano_attempts)                                                                                 \
+  X(retry_quality)                                                                                    \
   X(principal_axes)                                                                                   \
   X(max_level)                                                                                        \
   X(max_tetrahedra)                                                                                   \
@@ -77,6 +81,16 @@ constexpr std::size_t max_tetrahedra = 50000000;
 constexpr int max_sweeps = 100;
 constexpr int sliding_sweeps = 5;
 constexpr int repair_rounds = 1;
+/// A solid whose longest extent along the meccano's axes is at least this many times its shortest
+/// gets a box meccano (`meccano_cubes_for()`).
+constexpr double box_elongation = 3.;
+/// How many meccanos `meccano_mesh_3()` may try (`meccano_candidates()`).
+constexpr int meccano_attempts = 6;
+/// A valid mesh whose minimum mean ratio is below this is made again on the next meccano.
+constexpr double retry_quality = 0.15;
+/// The meccanos tried after the first one stop once their optimizer's work (vertex visits) exceeds
+/// this many times the first one's.
+constexpr double retry_work = 3.;
 } // namespace defaults
 
 namespace parameters {

@@ -177,24 +177,27 @@ private:
     points_.resize(map_.cube_points().size());
     next_point_.assign(points_.size(), none);
     first_point_.assign(mesh_.element_index_end(), none);
+    // The boundary faces of the roots (the Kuhn tetrahedra of the meccano's cells), by cube face.
+    std::array<std::vector<Located>, 7> root_faces;
+    for(Index e = 0; e < mesh_.number_of_roots(); ++e)
+      for(int j = 0; j < 4; ++j)
+        if(const int f = mesh_.boundary_face_id_of_element(e, j)) root_faces[f].push_back({e, j});
     for(Index i = 0; i < points_.size(); ++i) {
       const int f = cube_face_of_point(i);
       const auto p = on_face(f, map_.cube_points()[i]);
       double best = -INFINITY;
-      // Among the boundary faces of the six roots on face f, the one containing p (largest smallest
-      // barycentric coordinate); descend_points() takes it down to the leaves.
-      for(Index e = 0; e < 6; ++e)
-        for(int j = 0; j < 4; ++j) {
-          if(mesh_.boundary_face_id_of_element(e, j) != f) continue;
-          const auto v = face_vertices(e, j);
-          const auto a = on_face(f, mesh_.point(v[0])), b = on_face(f, mesh_.point(v[1])), c = on_face(f, mesh_.point(v[2]));
-          const double area = orient2(a, b, c);
-          const double score = std::min({orient2(p, b, c) / area, orient2(a, p, c) / area, orient2(a, b, p) / area});
-          if(score > best) {
-            best = score;
-            points_[i] = {e, j};
-          }
+      // Among the roots' boundary faces on face f, the one containing p (largest smallest barycentric
+      // coordinate); descend_points() takes it down to the leaves.
+      for(const Located& root : root_faces[f]) {
+        const auto v = face_vertices(root.element, root.face);
+        const auto a = on_face(f, mesh_.point(v[0])), b = on_face(f, mesh_.point(v[1])), c = on_face(f, mesh_.point(v[2]));
+        const double area = orient2(a, b, c);
+        const double score = std::min({orient2(p, b, c) / area, orient2(a, p, c) / area, orient2(a, b, p) / area});
+        if(score > best) {
+          best = score;
+          points_[i] = root;
         }
+      }
       attach(i);
     }
   }

@@ -60,6 +60,9 @@ struct Untangling_options
   /// the mean quality by less than `stop_improvement` (after the full sweeps).
   double stop_improvement = 1e-3;
   int patience = 2;
+  /// The run stops after the sweep in which it has visited this many vertices in all (a bound on its
+  /// work that does not depend on the number of threads).
+  double max_visits = std::numeric_limits<double>::infinity();
   bool parallel = true;         ///< colour the vertices and move those of a colour in parallel (TBB)
 };
 
@@ -528,7 +531,8 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   std::vector<std::uint32_t> batch, visited, touched;
   std::vector<int> tetrahedron_stamp(tetrahedra.size(), 0);
   int stamp = 0;
-  for(report.sweeps = 0; report.sweeps < options.max_sweeps;) {
+  double visits = 0;
+  for(report.sweeps = 0; report.sweeps < options.max_sweeps && visits < options.max_visits;) {
     const bool full = report.sweeps < options.full_sweeps;
     if(!full) {
       // The vertices of the worst tetrahedra: one pass over the qualities, a few of them marked.
@@ -566,6 +570,7 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
     measure(inverted, min_q, mean_q);
     report.inverted_per_sweep.push_back(inverted);
     report.moved_per_sweep.push_back(visited.size());
+    visits += double(visited.size());
     report.min_quality_per_sweep.push_back(min_q);
     const bool slow = inverted >= previous_inverted && min_q - previous_min < options.stop_improvement &&
                       mean_q - previous_mean < options.stop_improvement;

@@ -8,6 +8,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -147,6 +148,95 @@ inline Soup box(std::size_t n, bool open_top = false)
         }
     }
   return s;
+}
+
+// A tube around a planar centre line (in the xy-plane) with rounded ends: elliptical cross-sections of
+// half-width `a` in the plane and half-thickness `b` along z, `around` points each, `rings` of them
+// along the line, closed at each end by a half ellipsoid of depth `a`. `centre(t)` and `tangent(t)`
+// (a unit vector) describe the line for t in [0, 1]. Outward.
+inline Soup tube(const std::function<std::array<double, 2>(double)>& centre,
+                 const std::function<std::array<double, 2>(double)>& tangent, double a, double b,
+                 std::size_t rings, std::size_t around, std::size_t cap_rings)
+{
+  Soup s;
+  const double pi = 3.14159265358979323846;
+  std::vector<std::size_t> ring_start;
+  // One ring: the section at t, moved by `shift` along the tangent and scaled by `scale`.
+  auto add_ring = [&](double t, double shift, double scale) {
+    const auto c = centre(t), d = tangent(t);
+    ring_start.push_back(s.points.size());
+    for(std::size_t j = 0; j < around; ++j) {
+      const double w = 2 * pi * double(j) / double(around);
+      // In-plane normal (-d_y, d_x); (normal, z, tangent) is right-handed.
+      const double u = a * scale * std::cos(w), v = b * scale * std::sin(w);
+      s.points.emplace_back(c[0] + shift * d[0] - u * d[1], c[1] + shift * d[1] + u * d[0], v);
+    }
+  };
+  const std::size_t south = 0;
+  {
+    const auto c = centre(0.), d = tangent(0.);
+    s.points.emplace_back(c[0] - a * d[0], c[1] - a * d[1], 0.);
+  }
+  for(std::size_t m = cap_rings - 1; m >= 1; --m) {
+    const double alpha = 0.5 * pi * double(m) / double(cap_rings);
+    add_ring(0., -a * std::sin(alpha), std::cos(alpha));
+  }
+  for(std::size_t k = 0; k <= rings; ++k) add_ring(double(k) / double(rings), 0., 1.);
+  for(std::size_t m = 1; m < cap_rings; ++m) {
+    const double alpha = 0.5 * pi * double(m) / double(cap_rings);
+    add_ring(1., a * std::sin(alpha), std::cos(alpha));
+  }
+  const std::size_t north = s.points.size();
+  {
+    const auto c = centre(1.), d = tangent(1.);
+    s.points.emplace_back(c[0] + a * d[0], c[1] + a * d[1], 0.);
+  }
+  // j grows counter-clockwise about the tangent: outward, a quad is (p, q1, p1) and (p, q, q1).
+  for(std::size_t r = 0; r + 1 < ring_start.size(); ++r)
+    for(std::size_t j = 0; j < around; ++j) {
+      const std::size_t p = ring_start[r] + j, q = ring_start[r] + (j + 1) % around;
+      const std::size_t p1 = ring_start[r + 1] + j, q1 = ring_start[r + 1] + (j + 1) % around;
+      s.polygons.push_back({p, q1, p1});
+      s.polygons.push_back({p, q, q1});
+    }
+  for(std::size_t j = 0; j < around; ++j) {
+    s.polygons.push_back({south, ring_start.front() + (j + 1) % around, ring_start.front() + j});
+    s.polygons.push_back({north, ring_start.back() + j, ring_start.back() + (j + 1) % around});
+  }
+  return s;
+}
+
+// A straight tube of the given length (of its straight part) along x, from the origin.
+inline Soup straight_tube(double length, double a, double b, std::size_t around = 32)
+{
+  const double spacing = 2 * 3.14159265358979323846 * a / double(around);
+  const std::size_t rings = std::max<std::size_t>(2, std::size_t(std::ceil(length / spacing)));
+  return tube([=](double t) { return std::array<double, 2>{length * t, 0.}; },
+              [](double) { return std::array<double, 2>{1., 0.}; }, a, b, rings, around, around / 4);
+}
+
+// A bar of radius r bent by `turn` radians (pi/2: an L, pi: a U) around a circle of radius `bend`,
+// with straight arms of length `arm` on both sides.
+inline Soup bent_bar(double arm, double bend, double turn, double r, std::size_t around = 32)
+{
+  const double arc = bend * turn, length = 2 * arm + arc;
+  auto centre = [=](double t) -> std::array<double, 2> {
+    const double s = t * length;
+    if(s <= arm) return {s - arm, 0.};
+    if(s <= arm + arc) {
+      const double phi = (s - arm) / bend;
+      return {bend * std::sin(phi), bend * (1 - std::cos(phi))};
+    }
+    const double d = s - arm - arc;
+    return {bend * std::sin(turn) + d * std::cos(turn), bend * (1 - std::cos(turn)) + d * std::sin(turn)};
+  };
+  auto tangent = [=](double t) -> std::array<double, 2> {
+    const double s = t * length, phi = std::clamp((s - arm) / bend, 0., turn);
+    return {std::cos(phi), std::sin(phi)};
+  };
+  const double spacing = 2 * 3.14159265358979323846 * r / double(around);
+  const std::size_t rings = std::size_t(std::ceil(length / spacing));
+  return tube(centre, tangent, r, r, rings, around, around / 4);
 }
 
 } // namespace meccano_test

@@ -29,8 +29,9 @@ inline double signed_volume6(const Nested_mesh& m, const std::array<Index, 4>& v
 }
 
 // Checks that the leaves form a conforming mesh of the box: matching neighbours, every face of one
-// leaf on the box boundary, no vertex in the middle of a leaf edge, positive orientation, exact volume.
-inline void expect_conforming(const Nested_mesh& m)
+// leaf on the box boundary, no vertex in the middle of a leaf edge, positive orientation, exact volume
+// (to rounding only when the cells' coordinates are not dyadic, as in a block of 3 cells).
+inline void expect_conforming(const Nested_mesh& m, bool exact_volume = true)
 {
   struct Face_use { std::array<Index, 3> key; Index element; int face; };
   std::vector<Face_use> faces;
@@ -68,7 +69,8 @@ inline void expect_conforming(const Nested_mesh& m)
   EXPECT_EQ(leaves, m.number_of_leaves());
   EXPECT_EQ(std::size_t(std::count(used.begin(), used.end(), 1)), m.number_of_vertices());
   const auto& x = m.extent();
-  EXPECT_EQ(volume6, 6. * x[0] * x[1] * x[2]);
+  if(exact_volume) EXPECT_EQ(volume6, 6. * x[0] * x[1] * x[2]);
+  else EXPECT_NEAR(volume6, 6. * x[0] * x[1] * x[2], 1e-12 * x[0] * x[1] * x[2]);
   std::sort(faces.begin(), faces.end(), [](const Face_use& a, const Face_use& b) { return a.key < b.key; });
   std::size_t overshared = 0, bad_boundary = 0, bad_neighbours = 0;
   for(std::size_t i = 0; i < faces.size();) {

@@ -105,7 +105,19 @@ inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
     .values("axis_z", p.axes[2])
     .value("size", p.size)
     .value("clearance", p.clearance)
+    .values("cubes", std::array<double, 3>{double(p.cubes[0]), double(p.cubes[1]), double(p.cubes[2])})
+    .values("extents", p.extents)
     .end_object();
+  w.begin_array("meccanos_tried");
+  for(const Meccano_attempt& a : r.attempts)
+    w.begin_object()
+      .values("cubes", std::array<double, 3>{double(a.cubes[0]), double(a.cubes[1]), double(a.cubes[2])})
+      .value("status", error_name(a.status))
+      .value("message", a.message)
+      .value("min_quality", a.min_quality)
+      .value("seconds", a.seconds)
+      .end_object();
+  w.end_array();
   const Partition_report& q = r.partition;
   w.begin_object("partition")
     .value("status", error_name(q.status))
@@ -118,6 +130,7 @@ inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
     .value("rotations_tried", q.rotations_tried)
     .value("relabelled_triangles", q.relabelled_triangles)
     .value("balance", q.balance)
+    .values("stretch", q.stretch)
     .values("patch_triangles", q.check.patch_triangles)
     .end_object();
   const Face_map_report& f = r.face_maps;
@@ -143,6 +156,19 @@ inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
     .value("inverted_after_optimization", r.inverted_after_optimization);
   write_json(w, "untangling_fixed_boundary", r.untangling);
   write_json(w, "optimization_sliding_boundary", r.sliding);
+  w.begin_array("global_untangling");
+  for(const Global_untangling_report& g : r.global_untangling)
+    w.begin_object()
+      .value("free_vertices", g.free_vertices)
+      .value("tetrahedra", g.tetrahedra)
+      .value("inverted_before", g.inverted_before)
+      .value("inverted_after", g.inverted_after)
+      .value("solves", g.solves)
+      .value("iterations", g.iterations)
+      .value("min_determinant", g.min_determinant)
+      .value("seconds", g.seconds)
+      .end_object();
+  w.end_array();
   w.value("repair_rounds", r.repair_rounds).value("repaired_tetrahedra", r.repaired_tetrahedra);
   w.value("tetrahedra", r.tetrahedra)
     .value("vertices", r.vertices)

@@ -17,6 +17,7 @@
 #include <CGAL/Meccano_3/parameters.h>
 #include <CGAL/Meccano_3/refine_to_surface.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
+#include <CGAL/Meccano_3/untangle_globally.h>
 #include <CGAL/Meccano_3/volume_map.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -27,6 +28,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -42,6 +44,11 @@ struct Meccano_settings
   boost::optional<std::array<double, 3>> center;
   boost::optional<double> size;
   boost::optional<std::array<std::array<double, 3>, 3>> axes;
+  boost::optional<std::array<unsigned, 3>> cubes; // the box meccano's cells; automatic when not given
+  double box_elongation = defaults::box_elongation;
+  int meccano_attempts = defaults::meccano_attempts;
+  double retry_quality = defaults::retry_quality;
+  double retry_work = defaults::retry_work;
   bool principal_axes = true;
   int max_level = defaults::max_level;
   std::size_t max_tetrahedra = defaults::max_tetrahedra;
@@ -79,14 +86,72 @@ class Meccano_mesher
 public:
   Meccano_mesher(const Meccano_settings& settings, Visitor& visitor) : settings_(settings), visitor_(visitor) {}
 
-  // Meshes the accepted `surface`; fills the volume (on success) and the map.
+  // Meshes the accepted `surface`; fills the volume (on success) and the map. The meccanos of
+  // `meccano_candidates()` are tried in turn (only the given one if `settings.cubes` is set) until
+  // one gives a valid mesh of minimum quality `settings.retry_quality`; the best one is kept.
   Error_code run(const Surface& surface, Meccano_result& result, Cube_surface_map<K>& map, Meccano_volume& volume)
   {
     result_ = &result;
-    if(!place(surface) || !partition_and_map(surface, map) || !refine(surface, map, volume)) return result.status;
-    map_boundary(map, volume);
-    relocate(volume);
-    optimize(map, volume);
+    if(!place(surface)) return result.status;
+    const std::vector<std::array<unsigned, 3>> candidates =
+      settings_.cubes ? std::vector<std::array<unsigned, 3>>{*settings_.cubes}
+                      : meccano_candidates(result.placement.extents, settings_.box_elongation, settings_.meccano_attempts);
+    const Meccano_result placed = result;
+    std::vector<Meccano_attempt> attempts;
+    bool kept = false;
+    // The optimizer's vertex visits of the first meccano optimized, and of those after it: the retries
+    // share a budget of `retry_work` times the first one's, so that they cost a bounded multiple of one
+    // run (the same for any number of threads); a retry that runs out of it ends as a failure.
+    double first_work = 0, retry_work = 0;
+    visit_budget_ = std::numeric_limits<double>::infinity();
+    for(const auto& cubes : candidates) {
+      Meccano_result attempt = placed;
+      Meccano_placement& p = attempt.placement;
+      p.cubes = cubes;
+      // A box is placed across half of the solid's extents (its inner vertices are relocated anyway).
+      if(!settings_.size && cubes != std::array<unsigned, 3>{{1, 1, 1}})
+        p.size = 0.5 * std::min({p.extents[0] / cubes[0], p.extents[1] / cubes[1], p.extents[2] / cubes[2]});
+      Cube_surface_map<K> attempt_map;
+      Meccano_volume attempt_volume;
+      result_ = &attempt;
+      attempt_visits_ = 0;
+      const auto start = Clock::now();
+      if(partition_and_map(surface, attempt_map) && refine(surface, attempt_map, attempt_volume)) {
+        map_boundary(attempt_map, attempt_volume);
+        relocate(attempt_volume);
+        optimize(attempt_map, attempt_volume);
+        if(attempt.inverted_after_optimization > 0 && attempt.status == Error_code::SUCCESS) {
+          attempt.status = Error_code::INVERTED_TETRAHEDRA;
+          attempt.message = std::to_string(attempt.inverted_after_optimization) +
+                            " tetrahedra are left inverted after the optimization (" +
+                            std::to_string(attempt.inverted_after_mapping) + " after mapping the boundary, " +
+                            std::to_string(attempt.inverted_after_relocation) + " after relocating the inner vertices); " +
+                            where_inverted(attempt_volume.positions, attempt_volume.leaves.tetrahedra,
+                                           attempt_volume.leaves.vertex_face);
+        }
+      }
+      const bool valid = attempt.status == Error_code::SUCCESS;
+      const double quality = valid ? attempt.sliding.min_quality_after : 0.;
+      const bool retry = attempt.status == Error_code::PARTITION_FAILED || attempt.status == Error_code::FACE_MAP_FAILED ||
+                         attempt.status == Error_code::INVERTED_TETRAHEDRA || (valid && quality < settings_.retry_quality);
+      attempts.push_back({cubes, attempt.status, attempt.message, quality,
+                          std::chrono::duration<double>(Clock::now() - start).count()});
+      // The first attempt, or a valid mesh better than the one kept.
+      if(!kept || (valid && (result.status != Error_code::SUCCESS || quality > result.sliding.min_quality_after))) {
+        result = std::move(attempt);
+        map = std::move(attempt_map);
+        volume = std::move(attempt_volume);
+        kept = true;
+      }
+      (first_work == 0 ? first_work : retry_work) += attempt_visits_;
+      if(first_work > 0) visit_budget_ = settings_.retry_work * first_work - retry_work;
+      if(!retry || !(visit_budget_ > 0)) break;
+    }
+    result.attempts = std::move(attempts);
+    result_ = &result;
+    if(result.status != Error_code::SUCCESS && result.attempts.size() > 1)
+      result.message += " (" + std::to_string(result.attempts.size()) + " meccanos tried, this is the first; " +
+                        others_tried(result.attempts) + ")";
     return result.status;
   }
 
@@ -108,14 +173,44 @@ private:
 
   void done(Meccano_stage stage) { visitor_(stage, *result_); }
 
+  // The options with what is left of the visit budget; the visits of a run taken from it.
+  Untangling_options budgeted(Untangling_options o) const
+  {
+    o.max_visits = visit_budget_;
+    return o;
+  }
+  Untangling_report spend(Untangling_report u)
+  {
+    for(std::size_t v : u.moved_per_sweep) {
+      visit_budget_ -= double(v);
+      attempt_visits_ += double(v);
+    }
+    return u;
+  }
+
+  // "then 2 x 1 x 1 cubes: inverted_tetrahedra; ...": how the meccanos after the first ended.
+  static std::string others_tried(const std::vector<Meccano_attempt>& attempts)
+  {
+    std::string text = "then";
+    for(std::size_t k = 1; k < attempts.size(); ++k) {
+      const auto& n = attempts[k].cubes;
+      text += (k > 1 ? "; " : " ") + std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) +
+              " cubes: " + error_name(attempts[k].status);
+    }
+    return text;
+  }
+
   bool place(const Surface& surface)
   {
     Meccano_result& r = *result_;
     r.seconds_of(Meccano_stage::PLACEMENT) = timed([&] {
-      r.placement = place_meccano<K>(surface, settings_.principal_axes && !settings_.axes,
-                                     settings_.center ? &*settings_.center : nullptr);
-      if(settings_.axes) r.placement.axes = *settings_.axes;
-      if(settings_.size) r.placement.size = *settings_.size;
+      Meccano_placement& p = r.placement;
+      p = place_meccano<K>(surface, settings_.principal_axes && !settings_.axes, settings_.center ? &*settings_.center : nullptr);
+      if(settings_.axes) {
+        p.axes = *settings_.axes;
+        p.extents = extents_along(surface, p.axes);
+      }
+      if(settings_.size && p.size > 0) p.size = *settings_.size;
     });
     done(Meccano_stage::PLACEMENT);
     if(!(r.placement.size > 0))
@@ -134,6 +229,7 @@ private:
     r.seconds_of(Meccano_stage::PARTITION) = timed([&] {
       Partition_options options;
       options.axes = r.placement.axes;
+      for(int a = 0; a < 3; ++a) options.face_areas[a] = r.placement.face_cells(a);
       r.partition = partition_surface(points, triangles, partition, options);
     });
     done(Meccano_stage::PARTITION);
@@ -156,6 +252,8 @@ private:
       options.measure = settings_.surface_error;
       options.max_level = settings_.max_level;
       options.max_tetrahedra = settings_.max_tetrahedra;
+      const auto& n = r.placement.cubes;
+      nested_ = Nested_tetrahedral_mesh({1., 1., 1.}, {n[0], n[1], n[2]});
       r.refinement = refine_to_surface(nested_, map, options);
       volume.leaves = nested_.leaf_mesh();
     });
@@ -190,7 +288,12 @@ private:
     r.seconds_of(Meccano_stage::RELOCATION) = timed([&] {
       std::vector<char> fixed(volume.positions.size());
       for(std::size_t v = 0; v < fixed.size(); ++v) fixed[v] = volume.leaves.vertex_face[v] != 0;
-      r.relocation = harmonic_relocation(volume.leaves.points, volume.leaves.tetrahedra, fixed, volume.positions);
+      // The stiffness weights of the box's own cells (the cube points scale it to [0,1]^3), which are
+      // non-negative on its Kuhn tetrahedra.
+      std::vector<Vec3> box_points = volume.leaves.points;
+      for(Vec3& p : box_points)
+        for(int a = 0; a < 3; ++a) p[a] *= r.placement.cubes[a];
+      r.relocation = harmonic_relocation(box_points, volume.leaves.tetrahedra, fixed, volume.positions);
     });
     r.inverted_after_relocation = inverted(volume);
     done(Meccano_stage::RELOCATION);
@@ -207,19 +310,20 @@ private:
       Untangling_options options;
       options.max_sweeps = settings_.max_sweeps;
       std::vector<Vertex_freedom> freedom = fixed_boundary(volume);
-      r.untangling = untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, options);
+      r.untangling = spend(untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, budgeted(options)));
       r.sliding = r.untangling;
       // The sliding constraint lives across the runs (it keeps each vertex's triangle of the map as
       // a hint), until a repair changes the mesh.
       std::unique_ptr<Cube_surface_sliding<K>> sliding;
       auto run = [&](const Untangling_options& o) {
-        if(!settings_.boundary_sliding) return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, o);
+        if(!settings_.boundary_sliding)
+          return spend(untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, budgeted(o)));
         if(!sliding)
           sliding = std::make_unique<Cube_surface_sliding<K>>(
             map, volume.cube_points, volume.leaves.vertex_face, volume.leaves.tetrahedra, volume.positions,
             volume.leaves.boundary_triangles, volume.leaves.boundary_patches, settings_.internal_tolerance(r.tolerance),
             settings_.surface_error);
-        return untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, sliding->freedom(), o, sliding.get());
+        return spend(untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, sliding->freedom(), budgeted(o), sliding.get()));
       };
       // Sweeps over every vertex with the boundary sliding, then over the worst only. The full sweeps
       // raise the mean quality: the boundary vertices spread over the surface a little more in each.
@@ -234,22 +338,42 @@ private:
       options.newton_steps = Untangling_options().newton_steps;
       options.over_relaxation = 1.;
       options.power = settings_.quality_power;
-      // Runs with the high power untangle what is left as long as they make progress; a bisection of
-      // the inverted tetrahedra only when they make none, since it also moves the boundary.
-      while(r.sliding.inverted_after > 0) {
+      // Runs with the high power untangle what is left as long as they make progress. When they make
+      // none, the inner vertices around the tangles move all at once (the global untangler); a
+      // bisection of the inverted tetrahedra only when that fails too, since it also moves the boundary.
+      bool global_tried = false;
+      while(r.sliding.inverted_after > 0 && visit_budget_ > 0) {
         const std::size_t before = r.sliding.inverted_after;
         accumulate(r.sliding, run(options));
         if(r.sliding.inverted_after < before) continue;
+        if(!global_tried) {
+          global_tried = true;
+          if(untangle_globally_once(volume)) continue;
+        }
         if(r.repair_rounds == settings_.repair_rounds) break;
         ++r.repair_rounds;
         bisect_inverted(map, volume);
         sliding.reset();
         freedom = fixed_boundary(volume);
+        global_tried = false;
       }
       accumulate(r.sliding, run(options));
     });
     r.inverted_after_optimization = inverted(volume);
     done(Meccano_stage::OPTIMIZATION);
+  }
+
+  // The global untangler on the inner vertices around the inverted tetrahedra, the references their
+  // tetrahedra in the box. True when it removed some.
+  bool untangle_globally_once(Meccano_volume& volume)
+  {
+    Meccano_result& r = *result_;
+    std::vector<Vec3> box_points = volume.cube_points;
+    for(Vec3& p : box_points)
+      for(int a = 0; a < 3; ++a) p[a] *= r.placement.cubes[a];
+    const Global_untangling_report g = untangle_globally(volume.positions, volume.leaves.tetrahedra, fixed_boundary(volume), box_points);
+    r.global_untangling.push_back(g);
+    return g.inverted_after < g.inverted_before;
   }
 
   // Inner vertices FREE, boundary vertices FIXED.
@@ -329,6 +453,8 @@ private:
   Visitor& visitor_;
   Meccano_result* result_ = nullptr;
   Nested_tetrahedral_mesh nested_;
+  double visit_budget_ = std::numeric_limits<double>::infinity(); // of the optimizer's runs
+  double attempt_visits_ = 0;                                      // of the current meccano
 };
 
 } // namespace internal
