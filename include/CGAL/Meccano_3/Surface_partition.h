@@ -562,8 +562,7 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
   }
 
   // Rotations of the cube: the given axes, then turned about directions spread over the sphere.
-  const std::array<Vec3, 3>& base = options.axes;
-  std::vector<std::array<Vec3, 3>> rotations{base};
+  std::vector<std::array<Vec3, 3>> rotations{options.axes};
   const double golden = 3.14159265358979323846 * (3. - std::sqrt(5.));
   for(int i = 1; i < options.rotation_candidates; ++i) {
     const double z = 1. - 2. * (i + 0.5) / options.rotation_candidates, r = std::sqrt(1. - z * z);
@@ -571,7 +570,7 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
     const double angle = (15. + 30. * (i % 3)) * 3.14159265358979323846 / 180.;
     std::array<Vec3, 3> axes;
     for(int a = 0; a < 3; ++a) { // Rodrigues' rotation of each axis about k
-      const Vec3& v = base[a];
+      const Vec3& v = options.axes[a];
       axes[a] = std::cos(angle) * v + std::sin(angle) * cross(k, v) + ((1 - std::cos(angle)) * dot(k, v)) * k;
     }
     rotations.push_back(axes);
@@ -581,13 +580,13 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
     for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = label_of_direction(axes, direction[f], report.stretch);
     return label;
   };
-  auto axis_areas = [&](const std::vector<std::uint8_t>& label) {
+  auto patch_areas = [&](const std::vector<std::uint8_t>& label) {
     std::array<double, 6> a{};
     for(std::uint32_t f = 0; f < label.size(); ++f) a[label[f] - 1] += area[f];
     return a;
   };
   auto balance_of = [&](const std::vector<std::uint8_t>& label) {
-    std::array<double, 6> a = axis_areas(label);
+    std::array<double, 6> a = patch_areas(label);
     for(int i = 0; i < 6; ++i) a[i] /= options.face_areas[face_axis(i + 1)];
     return *std::min_element(a.begin(), a.end()) / *std::max_element(a.begin(), a.end());
   };
@@ -595,7 +594,7 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
   const auto& target = options.face_areas;
   if(target[0] != target[1] || target[1] != target[2])
     for(int round = 0; round < options.area_fitting_rounds; ++round) {
-      const std::array<double, 6> a = axis_areas(labels_for(base));
+      const std::array<double, 6> a = patch_areas(labels_for(options.axes));
       const double total = std::accumulate(a.begin(), a.end(), 0.), target_total = target[0] + target[1] + target[2];
       for(int k = 0; k < 3; ++k) {
         const double share = (a[2 * k] + a[2 * k + 1]) / total, wanted = target[k] / target_total;
