@@ -15,6 +15,14 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+# A build with AddressSanitizer and UndefinedBehaviorSanitizer for the tests (CI runs one); the
+# benchmarks but measure_mesh are left out of it, and -O1 keeps CGAL's headers quick to compile.
+option(MECCANO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MECCANO_SANITIZE)
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)

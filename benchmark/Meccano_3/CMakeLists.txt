@@ -1,6 +1,10 @@
 # Benchmarks of Meccano_3: speed, memory and comparisons, never run as timed tests.
+# measure_mesh also serves the tests; a sanitizer build (MECCANO_SANITIZE) needs nothing else here.
 add_executable(measure_mesh measure_mesh.cpp)
 target_link_libraries(measure_mesh PRIVATE CGAL::Meccano_3)
+if(MECCANO_SANITIZE)
+  return()
+endif()
 add_executable(benchmark_uniform_bisection benchmark_uniform_bisection.cpp)
 target_link_libraries(benchmark_uniform_bisection PRIVATE CGAL::Meccano_3)
 add_executable(benchmark_stages benchmark_stages.cpp)

@@ -5,9 +5,11 @@
 //   meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]
 //                  [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]
 //                  [--patches OUT.ply] [--flattened OUT.off] [--cubes N0,N1,N2] [--threads N] [--quiet] [--check]
-// Exit status: 0 success, 2 usage error, 3 unreadable input, 4 input refused, 5 meshing failed.
+// Exit status: 0 success, 2 usage error, 3 unreadable input, 4 input refused, 5 meshing failed (or an
+// output could not be written), 128 + the signal when SIGINT, SIGTERM or SIGHUP stopped it.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Meccano_3/IO/Output_files.h>
 #include <CGAL/Meccano_3/IO/medit.h>
 #include <CGAL/Meccano_3/IO/partition_files.h>
 #include <CGAL/Meccano_3/IO/report_json.h>
@@ -27,14 +29,19 @@
 
 #include <algorithm>
 #include <array>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include <signal.h>
 
 namespace {
 
@@ -45,7 +52,7 @@ namespace M3 = CGAL::Meccano_3;
 struct Options
 {
   std::string input, mesh_file, vtu_file, parametrization_file, stats_file, patches_file, flattened_file;
-  std::optional<double> tolerance, relative_tolerance;
+  std::optional<double> tolerance, relative_tolerance, max_memory_gib;
   std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds;
   std::optional<std::array<int, 3>> cubes;
   int threads = 0;
@@ -57,8 +64,8 @@ const std::string usage = std::string() +
   "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]\n"
   "                      [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
-  "                      [--repair-rounds R] [--no-sliding] [--cubes N0,N1,N2] [--threads N] [--quiet]\n"
-  "                      [--check]\n"
+  "                      [--repair-rounds R] [--no-sliding] [--cubes N0,N1,N2] [--max-memory GIB]\n"
+  "                      [--threads N] [--quiet] [--check]\n"
   "  INPUT                  closed genus-zero surface (OFF, OBJ, STL, PLY, ...)\n"
   "  -o OUT.mesh            the tetrahedral mesh (Medit), boundary triangles referenced by cube face id\n"
   "  --vtu OUT.vtu          the mesh for ParaView, with per-cell quality and per-vertex cube point\n"
@@ -85,6 +92,8 @@ const std::string usage = std::string() +
     text << M3::defaults::box_elongation;
     return text.str();
   }() + " times longer than thick)\n"
+  "  --max-memory GIB       stop before the mesh would need more memory than this many GiB (default: three\n"
+  "                         quarters of the machine's memory)\n"
   "  --threads N            number of threads (default: all cores)\n"
   "  --quiet                no progress lines\n"
   "  --check                only check the input and print the report\n";
@@ -93,9 +102,11 @@ const std::string usage = std::string() +
 std::optional<Options> parse(int argc, char** argv, std::string& error)
 {
   Options o;
+  // The next argument, unless it is missing, empty or an option (`-o --quiet` names no file).
   auto value = [&](int& i) -> const char* {
-    if(i + 1 >= argc) {
-      error = std::string(argv[i]) + " needs a value";
+    const char* next = i + 1 < argc ? argv[i + 1] : nullptr;
+    if(!next || next[0] == '\0' || (next[0] == '-' && next[1] == '-')) {
+      error = std::string(argv[i]) + " needs a value" + (next ? std::string(", not '") + next + "'" : std::string());
       return nullptr;
     }
     return argv[++i];
@@ -127,11 +138,11 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--patches"       ? o.patches_file
        : a == "--flattened"     ? o.flattened_file
                                 : o.parametrization_file) = v;
-    } else if(a == "--tolerance" || a == "--relative-tolerance") {
+    } else if(a == "--tolerance" || a == "--relative-tolerance" || a == "--max-memory") {
       if(!(v = value(i))) return std::nullopt;
       auto x = positive(v, a.c_str());
       if(!x) return std::nullopt;
-      (a == "--tolerance" ? o.tolerance : o.relative_tolerance) = *x;
+      (a == "--tolerance" ? o.tolerance : a == "--max-memory" ? o.max_memory_gib : o.relative_tolerance) = *x;
     } else if(a == "--threads" || a == "--max-level" || a == "--max-sweeps" || a == "--sliding-sweeps" ||
               a == "--repair-rounds") {
       if(!(v = value(i))) return std::nullopt;
@@ -171,6 +182,60 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
   else if(o.tolerance && o.relative_tolerance) error = "--tolerance and --relative-tolerance exclude each other";
   if(!error.empty()) return std::nullopt;
   return o;
+}
+
+// Refuses outputs that name the input or one another (the same file by device and inode when it
+// exists, else the same path): one would overwrite the other. Devices such as /dev/null may repeat.
+bool distinct_paths(const Options& o, std::string& error)
+{
+  namespace fs = std::filesystem;
+  const std::vector<std::pair<std::string, std::string>> outputs = {
+    {"-o", o.mesh_file},           {"--vtu", o.vtu_file},         {"--parametrization", o.parametrization_file},
+    {"--stats", o.stats_file},     {"--patches", o.patches_file}, {"--flattened", o.flattened_file}};
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if(fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+  };
+  auto device = [](const std::string& a) {
+    std::error_code ec;
+    return fs::exists(a, ec) && !fs::is_regular_file(a, ec);
+  };
+  for(std::size_t k = 0; k < outputs.size(); ++k) {
+    const auto& [name, path] = outputs[k];
+    if(path.empty()) continue;
+    if(same(path, o.input)) {
+      error = name + " '" + path + "' is the input file: it would be overwritten";
+      return false;
+    }
+    for(std::size_t j = 0; j < k; ++j)
+      if(!outputs[j].second.empty() && !device(path) && same(path, outputs[j].second)) {
+        error = outputs[j].first + " and " + name + " name the same file '" + path + "'";
+        return false;
+      }
+  }
+  return true;
+}
+
+// SIGINT, SIGTERM and SIGHUP stop the run at the next safe point: the library asks whether to stop,
+// the program removes its temporary files and leaves every existing file as it was.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_stop_signal(int s) { stop_signal = s; }
+
+void catch_stop_signals()
+{
+  struct sigaction action{};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  for(int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &action, nullptr);
+}
+
+int stopped_by_signal()
+{
+  const int s = stop_signal;
+  std::fprintf(stderr, "meccano_mesh_3: stopped by %s; no file written\n",
+               s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "SIGHUP");
+  return 128 + s;
 }
 
 void print_diagnosis(std::ostream& out, const std::string& input, const M3::Surface_diagnosis& d)
@@ -225,11 +290,9 @@ std::string meccano_name(const M3::Meccano_result& r)
   return name;
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+// The program, without the restart and the last resort of main().
+int run(int argc, char** argv)
 {
-  restart_with_malloc_tunables(argv);
   std::string error;
   const std::optional<Options> options = parse(argc, argv, error);
   if(!options) {
@@ -241,6 +304,11 @@ int main(int argc, char** argv)
     return 2;
   }
   const Options& o = *options;
+  if(!distinct_paths(o, error)) {
+    std::cerr << "meccano_mesh_3: " << error << "\n";
+    return 2;
+  }
+  catch_stop_signals();
 #ifdef CGAL_LINKED_WITH_TBB
   std::unique_ptr<tbb::global_control> threads;
   if(o.threads > 0)
@@ -249,6 +317,7 @@ int main(int argc, char** argv)
 
   Surface surface;
   const M3::Surface_diagnosis diagnosis = M3::diagnose_surface_file(o.input, surface);
+  if(stop_signal) return stopped_by_signal();
   if(!diagnosis.accepted()) {
     print_diagnosis(std::cerr, o.input, diagnosis);
     return M3::exit_status(diagnosis.status);
@@ -275,10 +344,15 @@ int main(int argc, char** argv)
               .max_sweeps(o.max_sweeps.value_or(M3::defaults::max_sweeps))
               .sliding_sweeps(o.sliding_sweeps.value_or(M3::defaults::sliding_sweeps))
               .repair_rounds(o.repair_rounds.value_or(M3::defaults::repair_rounds))
-              .boundary_sliding(!o.no_sliding);
+              .boundary_sliding(!o.no_sliding)
+              .stop_requested([] { return stop_signal != 0; })
+              .max_memory(o.max_memory_gib ? *o.max_memory_gib * double(1u << 30)
+                                           : M3::defaults::memory_fraction * M3::internal::usable_memory());
   if(!o.quiet) std::fprintf(stderr, "meccano_mesh_3 %s\n", o.input.c_str());
   const M3::Meccano_result result =
     o.cubes ? CGAL::meccano_mesh_3(surface, c3t3, np.meccano_cubes(*o.cubes)) : CGAL::meccano_mesh_3(surface, c3t3, np);
+  if(stop_signal) return stopped_by_signal();
+  M3::IO::Output_files files;
   auto write_stats = [&](std::ostream& out, const double* hausdorff) {
     M3::IO::Json_writer json(out);
     json.begin_object().value("input", o.input);
@@ -292,11 +366,9 @@ int main(int argc, char** argv)
     std::cerr << "meccano_mesh_3: " << error_name(result.status) << ": " << result.message << "\n";
     // The report of a failed run, with every figure reached, so that it can be looked at; the
     // mesh files are not written.
-    if(!o.stats_file.empty()) {
-      std::ofstream out(o.stats_file, std::ios::binary);
-      if(!(out && write_stats(out, nullptr)))
-        std::cerr << "meccano_mesh_3: output_failed: could not write " << o.stats_file << "\n";
-    }
+    if(!o.stats_file.empty() &&
+       !(files.write(o.stats_file, [&](std::ostream& out) { return write_stats(out, nullptr); }) && files.commit()))
+      std::cerr << "meccano_mesh_3: output_failed: " << files.error() << "\n";
     return M3::exit_status(result.status);
   }
 
@@ -308,11 +380,10 @@ int main(int argc, char** argv)
   for(const auto& [v, i] : index) cube.points[i] = cube_of.at(v);
   const double hausdorff = M3::two_sided_Hausdorff_distance(soup.points, soup.boundary_triangles, surface, 20000);
 
+  // Every file is written to a temporary first; the targets are replaced together, or none is.
   bool written = true;
   auto write = [&](const std::string& file, auto&& writer) {
-    if(file.empty()) return;
-    std::ofstream out(file, std::ios::binary);
-    written = written && out && writer(out);
+    if(!file.empty() && written && !stop_signal) written = files.write(file, writer);
   };
   write(o.mesh_file, [&](std::ostream& out) { return M3::IO::write_medit(out, soup); });
   write(o.parametrization_file, [&](std::ostream& out) { return M3::IO::write_medit(out, cube); });
@@ -332,8 +403,9 @@ int main(int argc, char** argv)
   });
   write(o.flattened_file, [&](std::ostream& out) { return M3::IO::write_off(out, map.cube_points(), map.triangles()); });
   write(o.stats_file, [&](std::ostream& out) { return write_stats(out, &hausdorff); });
-  if(!written) {
-    std::cerr << "meccano_mesh_3: output_failed: could not write every output file\n";
+  if(stop_signal) return stopped_by_signal();
+  if(!(written && files.commit())) {
+    std::cerr << "meccano_mesh_3: output_failed: " << files.error() << "; no file written\n";
     return M3::exit_status(M3::Error_code::OUTPUT_FAILED);
   }
 
@@ -360,4 +432,19 @@ int main(int argc, char** argv)
       result.seconds_of(M3::Meccano_stage::OUTPUT), result.total_seconds);
   }
   return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  restart_with_malloc_tunables(argv);
+  try {
+    return run(argc, argv);
+  } catch(const std::bad_alloc&) { // the library reports its own; this is the program's output stage
+    std::cerr << "meccano_mesh_3: out_of_memory: an allocation failed; no file written\n";
+  } catch(const std::exception& e) {
+    std::cerr << "meccano_mesh_3: " << e.what() << "; no file written\n";
+  }
+  return M3::exit_status(M3::Error_code::OUT_OF_MEMORY);
 }

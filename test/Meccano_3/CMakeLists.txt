@@ -101,7 +101,7 @@ add_test(NAME cli_cubes_usage_error
 add_test(NAME cli_failure_writes_its_report_and_no_mesh
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
                  "-DARGS=${MECCANO_DATA_DIR}/sphere.off;--max-level;6;-o;sphere.mesh;--stats;sphere.json"
-                 -DEXPECTED_STATUS=5 "-DEXPECTED_REGEX=refinement_limit_reached: the boundary is within"
+                 -DEXPECTED_STATUS=5 "-DEXPECTED_REGEX=refinement_limit_reached: the boundary is still [0-9.]+ times the tolerance away"
                  "-DABSENT_FILES=sphere.mesh" "-DPRESENT_FILES=sphere.json"
                  -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/cli_failure
                  -P ${MECCANO_EXPECT_RUN})
@@ -113,6 +113,18 @@ add_test(NAME cli_box_meccano
                  -P ${MECCANO_EXPECT_RUN})
 set_tests_properties(cli_refused_input_writes_nothing cli_unreadable_input cli_usage_error cli_cubes_usage_error
                      cli_failure_writes_its_report_and_no_mesh cli_box_meccano PROPERTIES LABELS cli)
+
+# The fault campaign: malformed files, extreme scales, outputs that would clobber, a full disk, a
+# memory limit, unbounded repairs, a signal. Each case writes its own input (hardening_case.cmake).
+foreach(case obj_index_zero obj_index_past_the_last ply_index_negative ply_index_out_of_range
+             off_counts_beyond_the_file off_face_count_beyond_the_file ply_counts_beyond_the_file scale_and_offset output_is_the_input
+             outputs_name_one_file full_disk one_output_fails memory_limit repair_rounds_bounded interrupted)
+  add_test(NAME cli_hardening_${case}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} -DDATA_DIR=${MECCANO_DATA_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hardening/${case} -DCASE=${case}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/hardening_case.cmake)
+  set_tests_properties(cli_hardening_${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
 
 # Meshing writes every output asked for; the mesh and its parametrization are valid meshes.
 set(MECCANO_CLI_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh)

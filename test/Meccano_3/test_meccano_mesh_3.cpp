@@ -15,6 +15,7 @@
 #include <boost/unordered_map.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -177,6 +178,57 @@ TEST(MeccanoMesh3, OptionsVisitorAndDeterminism)
   ASSERT_TRUE(rc.success()) << rc.message;
   EXPECT_EQ(rc.placement.axes[0], (std::array<double, 3>{1., 0., 0.}));
   EXPECT_EQ(rc.sliding.inverted_before, rc.untangling.inverted_before) << "no sliding phase";
+}
+
+// The method computes a solid of extreme size in a unit box: two copies scaled by 2^60 and 2^-60 get the
+// same mesh, scaled, bit for bit. A memory limit stops the refinement before it grows; a caller can
+// stop a run.
+TEST(MeccanoMesh3, UnitsMemoryLimitAndStop)
+{
+  const Mesh surface = accepted(star_blob(3));
+  auto scaled_by = [&](int exponent) {
+    Mesh scaled = surface;
+    for(auto v : vertices(scaled)) {
+      const Point& p = scaled.point(v);
+      scaled.point(v) = Point(std::ldexp(p.x(), exponent), std::ldexp(p.y(), exponent), std::ldexp(p.z(), exponent));
+    }
+    return scaled;
+  };
+  C3T3 a, b;
+  const auto ra = CGAL::meccano_mesh_3(scaled_by(-60), a, M3::parameters::relative_tolerance(0.004));
+  const auto rb = CGAL::meccano_mesh_3(scaled_by(60), b, M3::parameters::relative_tolerance(0.004));
+  ASSERT_TRUE(ra.success() && rb.success()) << ra.message << rb.message;
+  M3::Tetrahedron_soup<Point> sa, sb;
+  M3::c3t3_to_tetrahedron_soup(a, sa);
+  M3::c3t3_to_tetrahedron_soup(b, sb);
+  ASSERT_EQ(sa.points.size(), sb.points.size());
+  for(std::size_t i = 0; i < sa.points.size(); ++i)
+    for(int k = 0; k < 3; ++k) ASSERT_EQ(std::ldexp(sa.points[i][k], 120), sb.points[i][k]) << i;
+  EXPECT_EQ(sa.tetrahedra, sb.tetrahedra);
+  EXPECT_EQ(std::ldexp(ra.tolerance, 120), rb.tolerance);
+  EXPECT_EQ(std::ldexp(ra.placement.size, 120), rb.placement.size);
+
+  C3T3 c3t3;
+  const auto limited = CGAL::meccano_mesh_3(surface, c3t3, M3::parameters::relative_tolerance(1e-5).max_memory(1e7));
+  EXPECT_EQ(limited.status, M3::Error_code::REFINEMENT_LIMIT_REACHED);
+  EXPECT_NE(limited.message.find("the memory limit is"), std::string::npos) << limited.message;
+  // Checked before each round against its estimate (two leaves a marked one): the closure that keeps
+  // the mesh conforming adds a few more.
+  EXPECT_LE(limited.refinement.tetrahedra, std::size_t(1.5 * 1e7 / 1000.));
+
+  bool stop = false;
+  std::vector<M3::Meccano_stage> stages;
+  const auto stopped = CGAL::meccano_mesh_3(
+    surface, c3t3,
+    M3::parameters::relative_tolerance(0.004)
+      .visitor([&](M3::Meccano_stage s, const M3::Meccano_result&) {
+        stages.push_back(s);
+        stop = stop || s == M3::Meccano_stage::FACE_MAPS;
+      })
+      .stop_requested([&] { return stop; }));
+  EXPECT_EQ(stopped.status, M3::Error_code::INTERRUPTED);
+  EXPECT_EQ(stages.back(), M3::Meccano_stage::FACE_MAPS) << "no stage after the request";
+  EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
 }
 
 // An elongated solid starts on a box meccano; one can be asked for by hand; the meccanos tried are

@@ -109,6 +109,15 @@ public:
     for(auto& tree : flat_trees_) tree.reset();
   }
 
+  /// Moves every surface point to `f(point)`, a similarity such as a change of units: the cube points,
+  /// the triangles and the patches stay.
+  template <class Similarity>
+  void transform_surface(const Similarity& f)
+  {
+    for(Point& p : points_) p = f(p);
+    if(!points_.empty()) build_queries();
+  }
+
   /// \name The piecewise linear map
   /// @{
   const std::vector<Point>& surface_points() const { return points_; }

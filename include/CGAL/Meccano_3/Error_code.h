@@ -32,7 +32,9 @@ enum class Error_code
   FACE_MAP_FAILED,          ///< a patch could not be mapped one-to-one onto its cube face
   REFINEMENT_LIMIT_REACHED, ///< the tolerance could not be met within the refinement limits
   INVERTED_TETRAHEDRA,      ///< the optimizer left inverted tetrahedra
-  OUTPUT_FAILED             ///< the result could not be stored or written
+  OUTPUT_FAILED,            ///< the result could not be stored or written
+  OUT_OF_MEMORY,            ///< an allocation failed (the limit `max_memory` is checked before refinement grows)
+  INTERRUPTED               ///< the caller asked the run to stop (`stop_requested`)
 };
 
 /// Short identifier of a code, as printed in reports (`"not_closed"`, ...).
@@ -55,6 +57,8 @@ inline const char* error_name(Error_code code)
     case Error_code::REFINEMENT_LIMIT_REACHED: return "refinement_limit_reached";
     case Error_code::INVERTED_TETRAHEDRA: return "inverted_tetrahedra";
     case Error_code::OUTPUT_FAILED: return "output_failed";
+    case Error_code::OUT_OF_MEMORY: return "out_of_memory";
+    case Error_code::INTERRUPTED: return "interrupted";
   }
   return "unknown";
 }

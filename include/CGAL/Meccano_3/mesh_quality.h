@@ -9,6 +9,7 @@
 #define CGAL_MECCANO_3_MESH_QUALITY_H
 
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
+#include <CGAL/Meccano_3/internal/Unit_box.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
@@ -18,6 +19,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Random.h>
 #include <CGAL/spatial_sort.h>
@@ -43,7 +45,27 @@
 
 namespace CGAL {
 namespace Meccano_3 {
+namespace internal {
 
+// The edges from p0 to p1, p2, p3 scaled by a power of two (exactly) so that their largest coordinate
+// is below 1: shape measures do not change, and their products neither overflow nor underflow
+// whatever the units.
+inline std::array<Vec3, 3> unit_size_edges(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3)
+{
+  std::array<Vec3, 3> e{p1 - p0, p2 - p0, p3 - p0};
+  double largest = 0;
+  for(const Vec3& v : e)
+    for(double x : v) largest = std::max(largest, std::abs(x));
+  if(largest > 0 && std::isfinite(largest)) {
+    int exponent;
+    std::frexp(largest, &exponent);
+    for(Vec3& v : e)
+      for(double& x : v) x = std::ldexp(x, -exponent);
+  }
+  return e;
+}
+
+} // namespace internal
 
 /// \ingroup PkgMeccano3Ref
 /// The mean ratio of the tetrahedron (p0, p1, p2, p3): q = 12 (3|V|)^(2/3) / sum of the squared edge
@@ -54,7 +76,7 @@ inline double mean_ratio(const internal::Vec3& p0, const internal::Vec3& p1, con
                          const internal::Vec3& p3)
 {
   using namespace internal;
-  const Vec3 a = p1 - p0, b = p2 - p0, c = p3 - p0;
+  const auto [a, b, c] = unit_size_edges(p0, p1, p2, p3);
   const double det = dot(a, cross(b, c)); // 6 V
   const Vec3 ab = b - a, ac = c - a, bc = c - b;
   const double squares = dot(a, a) + dot(b, b) + dot(c, c) + dot(ab, ab) + dot(ac, ac) + dot(bc, bc);
@@ -78,7 +100,8 @@ inline std::array<double, 6> dihedral_angles(const internal::Vec3& p0, const int
                                              const internal::Vec3& p2, const internal::Vec3& p3)
 {
   using namespace internal;
-  const Vec3 p[4] = {p0, p1, p2, p3};
+  const auto e = unit_size_edges(p0, p1, p2, p3);
+  const Vec3 p[4] = {{0., 0., 0.}, e[0], e[1], e[2]};
   static const int opposite_face[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
   Vec3 n[4]; // normal of the face opposite vertex k, pointing away from vertex k
   for(int k = 0; k < 4; ++k) {
@@ -298,6 +321,15 @@ double two_sided_Hausdorff_distance(const PointRange& points, const TriangleRang
   namespace PMP = CGAL::Polygon_mesh_processing;
   using Point = typename boost::property_traits<
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
+  // Both are measured in the surface's unit box (the sample density is per unit area: it must not
+  // depend on the units), the distance given back in the surface's units.
+  const internal::Unit_box unit = internal::Unit_box::of(PMP::bbox(surface));
+  auto to_unit = [&](const auto& p) {
+    const internal::Vec3 u = unit.to_unit(internal::to_vec(p));
+    return Point(u[0], u[1], u[2]);
+  };
+  TriangleMesh unit_surface = surface;
+  for(auto v : vertices(unit_surface)) put(CGAL::vertex_point, unit_surface, v, to_unit(get(CGAL::vertex_point, surface, v)));
   // Only the points the triangles use: sampling takes every vertex of the mesh.
   std::vector<std::size_t> index(points.size(), SIZE_MAX);
   std::vector<Point> pts;
@@ -308,7 +340,7 @@ double two_sided_Hausdorff_distance(const PointRange& points, const TriangleRang
     for(int i = 0; i < 3; ++i) {
       if(index[t[i]] == SIZE_MAX) {
         index[t[i]] = pts.size();
-        pts.push_back(points[t[i]]);
+        pts.push_back(to_unit(points[t[i]]));
       }
       tri[i] = index[t[i]];
     }
@@ -328,10 +360,10 @@ double two_sided_Hausdorff_distance(const PointRange& points, const TriangleRang
     return drawn;
   };
   const CGAL::Random callers = CGAL::get_default_random();
-  const std::vector<Point> on_boundary = sample(boundary), on_surface = sample(surface);
+  const std::vector<Point> on_boundary = sample(boundary), on_surface = sample(unit_surface);
   CGAL::get_default_random() = callers;
-  return (std::max)(internal::max_distance_to_mesh(on_boundary, surface),
-                    internal::max_distance_to_mesh(on_surface, boundary));
+  return unit.from_unit((std::max)(internal::max_distance_to_mesh(on_boundary, unit_surface),
+                                   internal::max_distance_to_mesh(on_surface, boundary)));
 }
 
 namespace internal {

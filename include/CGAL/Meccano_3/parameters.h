@@ -33,13 +33,15 @@ namespace internal_np {
   X(principal_axes)                                                                                   \
   X(max_level)                                                                                        \
   X(max_tetrahedra)                                                                                   \
+  X(max_memory)                                                                                       \
   X(max_sweeps)                                                                                       \
   X(boundary_sliding)                                                                                 \
   X(sliding_sweeps)                                                                                   \
   X(repair_rounds)                                                                                    \
   X(parametrization_map)                                                                              \
   X(surface_map_output)                                                                               \
-  X(visitor)
+  X(visitor)                                                                                          \
+  X(stop_requested)
 
 #define CGAL_MECCANO_3_TAG(name) enum name##_t { name };
 CGAL_MECCANO_3_PARAMETERS(CGAL_MECCANO_3_TAG)
@@ -91,6 +93,12 @@ constexpr double retry_quality = 0.15;
 /// The meccanos tried after the first one stop once their optimizer's work (vertex visits) exceeds
 /// this many times the first one's.
 constexpr double retry_work = 3.;
+/// The optimizer's vertex visits in all, repairs included, per vertex of the first mesh optimized
+/// (a bound on its work: the armadillo takes 8, CGAL's part 35).
+constexpr double max_work = 100.;
+/// The default memory limit of `meccano_mesh_3()`, as a fraction of the memory the process may use (the
+/// machine's physical memory, or a lower address-space or control-group limit).
+constexpr double memory_fraction = 0.75;
 } // namespace defaults
 
 namespace parameters {

@@ -19,7 +19,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,10 @@ struct Surface_refinement_options
   /// motion can make valid; two tetrahedra around every such edge can.
   bool split_cube_edge_wedges = true;
   std::size_t max_tetrahedra = 50000000;
+  /// What `max_tetrahedra` stands for in the refinement's messages (a memory limit may have set it).
+  std::string max_tetrahedra_reason;
+  /// Checked before every round: the refinement stops with `INTERRUPTED` when it returns true.
+  std::function<bool()> stop_requested;
 };
 
 /// \ingroup PkgMeccano3Ref
@@ -104,6 +110,11 @@ public:
     report.surface_points = points_.size();
     std::size_t new_from = 0; // elements with this index or more are new since the last round
     for(;;) {
+      if(options_.stop_requested && options_.stop_requested()) {
+        report.status = Error_code::INTERRUPTED;
+        report.message = "stopped at the caller's request";
+        break;
+      }
       ++report.rounds;
       const std::size_t end = mesh_.element_index_end();
       descend_points(new_from);
@@ -120,7 +131,8 @@ public:
       }
       if(mesh_.number_of_leaves() + 2 * marked > options_.max_tetrahedra) {
         report.status = Error_code::REFINEMENT_LIMIT_REACHED;
-        report.message = "more than " + std::to_string(options_.max_tetrahedra) + " tetrahedra would be needed";
+        report.message = "more than " + std::to_string(options_.max_tetrahedra) + " tetrahedra would be needed" +
+                         options_.max_tetrahedra_reason;
         break;
       }
       mesh_.refine(marked_);
@@ -128,9 +140,11 @@ public:
     measure(report);
     if(report.status == Error_code::SUCCESS && report.max_error > options_.tolerance) {
       report.status = Error_code::REFINEMENT_LIMIT_REACHED;
-      report.message = "the boundary is within " + std::to_string(report.max_error) + " of the surface at level " +
-                       std::to_string(options_.max_level) + ", more than the tolerance " +
-                       std::to_string(options_.tolerance);
+      std::ostringstream text;
+      text.precision(3);
+      text << "the boundary is still " << report.max_error / options_.tolerance
+           << " times the tolerance away from the surface at level " << options_.max_level;
+      report.message = text.str();
     }
     if(report.status == Error_code::SUCCESS) report.message = "the boundary approximates the surface within the tolerance";
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

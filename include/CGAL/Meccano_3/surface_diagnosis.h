@@ -26,7 +26,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
 #include <fstream>
+#include <istream>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -145,6 +149,94 @@ inline void set_topology(const Polygon_soup_topology& t, Surface_diagnosis& d)
   d.components = t.components;
 }
 
+// Whether the element counts that an OFF or PLY header announces fit in the file's `bytes`: CGAL's
+// OFF reader allocates them before it finds the file short. Each element takes at least a byte per
+// number in binary and two (a digit and a separator) in text. Other formats have no counts.
+inline bool header_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& why)
+{
+  std::string word;
+  if(!(in >> word)) return true;
+  auto fits = [&](const std::vector<std::pair<std::string, double>>& elements, double bytes_per_number,
+                  const std::vector<int>& numbers) {
+    double needed = 0;
+    for(std::size_t e = 0; e < elements.size(); ++e) needed += elements[e].second * numbers[e] * bytes_per_number;
+    if(needed <= double(bytes)) return true;
+    why = "its header announces";
+    for(std::size_t e = 0; e < elements.size(); ++e)
+      why += (e ? ", " : " ") + std::to_string(static_cast<long long>(elements[e].second)) + " " + elements[e].first;
+    why += ", more than its " + std::to_string(bytes) + " bytes can hold";
+    return false;
+  };
+  if(word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0) {
+    // The counts follow, after comments; "OFF BINARY" files hold 3 floats per point.
+    std::string token;
+    std::vector<double> counts;
+    bool binary = false;
+    while(counts.size() < 2 && in >> token) {
+      if(token[0] == '#') {
+        std::getline(in, token);
+        continue;
+      }
+      if(token == "BINARY") {
+        binary = true;
+        continue;
+      }
+      char* end = nullptr;
+      const double n = std::strtod(token.c_str(), &end);
+      if(*end != '\0' || !(n >= 0)) return true; // not counts: the reader says what is wrong
+      counts.push_back(n);
+    }
+    if(counts.size() < 2) return true;
+    if(!fits({{"points", counts[0]}, {"faces", counts[1]}}, binary ? 4. : 2., {3, 4})) return false;
+    if(binary) return true;
+    // Each face's own count too (the reader sizes the face by it): after the rest of the counts'
+    // line and a line per point, a face's count cannot exceed half the bytes left.
+    std::string line;
+    std::getline(in, line);
+    for(double k = 0; k < counts[0] && std::getline(in, line);)
+      if(line.find_first_not_of(" \t\r") != std::string::npos && line[line.find_first_not_of(" \t\r")] != '#') ++k;
+    for(double f = 0; f < counts[1] && std::getline(in, line);) {
+      std::istringstream fields(line);
+      double n = 0;
+      if(!(fields >> n)) continue; // an empty or comment line
+      const std::streamoff at = in.tellg();
+      const double left = at < 0 ? double(line.size()) : double(bytes) - double(at) + double(line.size()) + 1;
+      if(n > left / 2) {
+        why = "face " + std::to_string(static_cast<long long>(f)) + " announces " +
+              std::to_string(static_cast<long long>(n)) + " vertices, more than the file's last " +
+              std::to_string(static_cast<long long>(left)) + " bytes can hold";
+        return false;
+      }
+      ++f;
+    }
+    return true;
+  }
+  if(word == "ply") {
+    std::vector<std::pair<std::string, double>> elements;
+    std::vector<int> numbers;
+    bool binary = false;
+    std::string line;
+    while(std::getline(in, line) && line.compare(0, 10, "end_header") != 0) {
+      std::istringstream fields(line);
+      std::string key, name;
+      fields >> key;
+      if(key == "format") {
+        fields >> name;
+        binary = name != "ascii";
+      } else if(key == "element") {
+        double n = 0;
+        if(fields >> name >> n && n >= 0) {
+          elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
+          numbers.push_back(0);
+        }
+      } else if(key == "property" && !numbers.empty())
+        ++numbers.back(); // a list counts once: its length is at least a number
+    }
+    return fits(elements, binary ? 1. : 2., numbers);
+  }
+  return true;
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeccano3Ref
@@ -174,6 +266,17 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
       d.message = "refused (unreadable_input): a point has a coordinate that is not a finite number";
       return d;
     }
+
+  // Readers do not all check the indices (OBJ's are 1-based, 0 becomes -1).
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(const auto v : polygons[f])
+      if(!(static_cast<std::size_t>(v) < points.size())) {
+        d.status = Error_code::UNREADABLE_INPUT;
+        d.message = "refused (unreadable_input): face " + std::to_string(f) + " refers to point " +
+                    std::to_string(static_cast<long long>(v)) + ", which does not exist (" +
+                    std::to_string(points.size()) + " points, numbered from 0)";
+        return d;
+      }
 
   std::vector<Polygon> kept;
   kept.reserve(polygons.size());
@@ -301,13 +404,38 @@ Surface_diagnosis diagnose_surface_file(const std::string& path, TriangleMesh& o
     d.message = "refused (unreadable_input): cannot open '" + path + "'";
     return d;
   }
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false))) {
+  std::string why;
+  {
+    std::ifstream header(path, std::ios::binary);
+    std::error_code size_error;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, size_error);
+    if(!size_error && !internal::header_counts_fit(header, bytes, why)) {
+      d.status = Error_code::UNREADABLE_INPUT;
+      d.message = "refused (unreadable_input): '" + path + "' is malformed: " + why;
+      return d;
+    }
+  }
+  bool read = false;
+  try {
+    read = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
+  } catch(const std::exception& e) { // a count in the file too large to allocate, or CGAL's own checks
+    why = e.what();
+  }
+  if(!read) {
     d.status = Error_code::UNREADABLE_INPUT;
     d.message = "refused (unreadable_input): '" + path +
-                "' is not a surface file CGAL reads (OFF, OBJ, STL, PLY, VTP, GOCAD, 3MF)";
+                "' is not a surface file CGAL reads (OFF, OBJ, STL, PLY, VTP, GOCAD, 3MF)" +
+                (why.empty() ? std::string() : ": " + why);
     return d;
   }
-  return diagnose_polygon_soup(std::move(points), std::move(polygons), out);
+  try {
+    return diagnose_polygon_soup(std::move(points), std::move(polygons), out);
+  } catch(const std::exception& e) { // CGAL's checks on a file no sane writer makes, or memory
+    clear(out);
+    d.status = Error_code::UNREADABLE_INPUT;
+    d.message = "refused (unreadable_input): '" + path + "' could not be checked: " + e.what();
+    return d;
+  }
 }
 
 /// \ingroup PkgMeccano3Ref

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -63,6 +64,8 @@ struct Untangling_options
   /// The run stops after the sweep in which it has visited this many vertices in all (a bound on its
   /// work that does not depend on the number of threads).
   double max_visits = std::numeric_limits<double>::infinity();
+  /// Checked before every sweep: the run stops when it returns true (the caller wants to stop).
+  std::function<bool()> stop_requested;
   bool parallel = true;         ///< colour the vertices and move those of a colour in parallel (TBB)
 };
 
@@ -532,7 +535,8 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   std::vector<int> tetrahedron_stamp(tetrahedra.size(), 0);
   int stamp = 0;
   double visits = 0;
-  for(report.sweeps = 0; report.sweeps < options.max_sweeps && visits < options.max_visits;) {
+  for(report.sweeps = 0; report.sweeps < options.max_sweeps && visits < options.max_visits &&
+                         !(options.stop_requested && options.stop_requested());) {
     const bool full = report.sweeps < options.full_sweeps;
     if(!full) {
       // The vertices of the worst tetrahedra: one pass over the qualities, a few of them marked.

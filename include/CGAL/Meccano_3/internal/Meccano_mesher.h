@@ -18,6 +18,7 @@
 #include <CGAL/Meccano_3/refine_to_surface.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
 #include <CGAL/Meccano_3/untangle_globally.h>
+#include <CGAL/Meccano_3/internal/Unit_box.h>
 #include <CGAL/Meccano_3/volume_map.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -28,13 +29,46 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 
 namespace CGAL {
 namespace Meccano_3 {
 namespace internal {
+
+// What a leaf of the nested mesh costs at the peak of a run, the tree and the later stages' arrays
+// included (measured on the armadillo, see benchmark/Meccano_3/README.md): the memory limit is
+// checked against it before the refinement grows.
+constexpr double bytes_per_tetrahedron = 1000.;
+
+// The memory this process may use in bytes: the machine's physical memory, or less when an address
+// space limit or a Linux control group says so (0 when unknown).
+inline double usable_memory()
+{
+  double bytes = 0;
+#if defined(__unix__) || defined(__APPLE__)
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if(pages > 0 && page > 0) bytes = double(pages) * double(page);
+  struct rlimit limit;
+  if(getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && (bytes == 0 || double(limit.rlim_cur) < bytes))
+    bytes = double(limit.rlim_cur);
+#endif
+#if defined(__linux__)
+  std::ifstream group("/sys/fs/cgroup/memory.max");
+  double group_bytes = 0;
+  if(group >> group_bytes && group_bytes > 0 && (bytes == 0 || group_bytes < bytes)) bytes = group_bytes;
+#endif
+  return bytes;
+}
 
 struct Meccano_settings
 {
@@ -52,6 +86,9 @@ struct Meccano_settings
   bool principal_axes = true;
   int max_level = defaults::max_level;
   std::size_t max_tetrahedra = defaults::max_tetrahedra;
+  double max_memory = 0;             // bytes; 0: no limit but max_tetrahedra
+  double max_work = defaults::max_work; // the optimizer's vertex visits, per vertex of the first meccano's mesh
+  std::function<bool()> stop_requested; // checked between the stages and in the long ones
   int max_sweeps = defaults::max_sweeps;
   bool boundary_sliding = true;
   int sliding_sweeps = defaults::sliding_sweeps;
@@ -61,6 +98,9 @@ struct Meccano_settings
   // With the GEOMETRIC measure, which only bounds heights, the refinement and the sliding aim at this
   // fraction of the tolerance (the PARAMETRIC one bounds the Hausdorff distance itself).
   double geometric_margin = 0.85;
+  // Where the surface given to the mesher sits in the input's space (its messages give the input's
+  // coordinates).
+  Unit_box unit_box;
 
   double internal_tolerance(double tolerance) const
   {
@@ -116,17 +156,18 @@ public:
       result_ = &attempt;
       attempt_visits_ = 0;
       const auto start = Clock::now();
-      if(partition_and_map(surface, attempt_map) && refine(surface, attempt_map, attempt_volume)) {
+      if(partition_and_map(surface, attempt_map) && going_on() && refine(surface, attempt_map, attempt_volume) &&
+         going_on()) {
         map_boundary(attempt_map, attempt_volume);
         relocate(attempt_volume);
-        optimize(attempt_map, attempt_volume);
-        if(attempt.inverted_after_optimization > 0 && attempt.status == Error_code::SUCCESS) {
+        if(going_on()) optimize(attempt_map, attempt_volume);
+        if(attempt.inverted_after_optimization > 0 && attempt.status == Error_code::SUCCESS && going_on()) {
           attempt.status = Error_code::INVERTED_TETRAHEDRA;
           attempt.message = std::to_string(attempt.inverted_after_optimization) +
                             " tetrahedra are left inverted after the optimization (" +
                             std::to_string(attempt.inverted_after_mapping) + " after mapping the boundary, " +
                             std::to_string(attempt.inverted_after_relocation) + " after relocating the inner vertices); " +
-                            where_inverted(attempt_volume.positions, attempt_volume.leaves.tetrahedra,
+                            where_inverted(in_input_units(attempt_volume.positions), attempt_volume.leaves.tetrahedra,
                                            attempt_volume.leaves.vertex_face);
         }
       }
@@ -149,6 +190,7 @@ public:
     }
     result.attempts = std::move(attempts);
     result_ = &result;
+    if(stopped_) fail(Error_code::INTERRUPTED, "stopped at the caller's request");
     if(result.status != Error_code::SUCCESS && result.attempts.size() > 1)
       result.message += " (" + std::to_string(result.attempts.size()) + " meccanos tried, this is the first; " +
                         others_tried(result.attempts) + ")";
@@ -172,6 +214,19 @@ private:
   }
 
   void done(Meccano_stage stage) { visitor_(stage, *result_); }
+
+  // False, with the status INTERRUPTED, once the caller has asked to stop.
+  bool going_on()
+  {
+    stopped_ = stopped_ || (settings_.stop_requested && settings_.stop_requested());
+    return !stopped_ || fail(Error_code::INTERRUPTED, "stopped at the caller's request");
+  }
+
+  std::vector<Vec3> in_input_units(std::vector<Vec3> points) const
+  {
+    for(Vec3& p : points) p = settings_.unit_box.from_unit(p);
+    return points;
+  }
 
   // The options with what is left of the visit budget; the visits of a run taken from it.
   Untangling_options budgeted(Untangling_options o) const
@@ -252,6 +307,18 @@ private:
       options.measure = settings_.surface_error;
       options.max_level = settings_.max_level;
       options.max_tetrahedra = settings_.max_tetrahedra;
+      options.stop_requested = settings_.stop_requested;
+      // The memory limit as a number of leaves (each leaf holds its share of the tree and of the
+      // later stages' arrays, see `bytes_per_tetrahedron`).
+      const double by_memory = settings_.max_memory / bytes_per_tetrahedron;
+      if(settings_.max_memory > 0 && by_memory < double(options.max_tetrahedra)) {
+        options.max_tetrahedra = static_cast<std::size_t>(by_memory);
+        std::ostringstream reason;
+        reason.precision(3);
+        reason << " to meet the tolerance (about " << bytes_per_tetrahedron << " bytes each, the memory limit is "
+               << settings_.max_memory / double(1u << 30) << " GiB): raise the tolerance or the limit (max_memory)";
+        options.max_tetrahedra_reason = reason.str();
+      }
       const auto& n = r.placement.cubes;
       nested_ = Nested_tetrahedral_mesh({1., 1., 1.}, {n[0], n[1], n[2]});
       r.refinement = refine_to_surface(nested_, map, options);
@@ -309,6 +376,9 @@ private:
     r.seconds_of(Meccano_stage::OPTIMIZATION) = timed([&] {
       Untangling_options options;
       options.max_sweeps = settings_.max_sweeps;
+      options.stop_requested = settings_.stop_requested;
+      // The first meccano's optimization, repairs included, is bounded in work too.
+      if(std::isinf(visit_budget_)) visit_budget_ = settings_.max_work * double(volume.positions.size());
       std::vector<Vertex_freedom> freedom = fixed_boundary(volume);
       r.untangling = spend(untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, freedom, budgeted(options)));
       r.sliding = r.untangling;
@@ -342,7 +412,7 @@ private:
       // none, the inner vertices around the tangles move all at once (the global untangler); a
       // bisection of the inverted tetrahedra only when that fails too, since it also moves the boundary.
       bool global_tried = false;
-      while(r.sliding.inverted_after > 0 && visit_budget_ > 0) {
+      while(r.sliding.inverted_after > 0 && visit_budget_ > 0 && going_on()) {
         const std::size_t before = r.sliding.inverted_after;
         accumulate(r.sliding, run(options));
         if(r.sliding.inverted_after < before) continue;
@@ -455,6 +525,7 @@ private:
   Nested_tetrahedral_mesh nested_;
   double visit_budget_ = std::numeric_limits<double>::infinity(); // of the optimizer's runs
   double attempt_visits_ = 0;                                      // of the current meccano
+  bool stopped_ = false;                                           // the caller asked to stop
 };
 
 } // namespace internal
