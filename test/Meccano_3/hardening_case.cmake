@@ -79,6 +79,14 @@ elseif(CASE STREQUAL "ply_counts_beyond_the_file")
   string(REPLACE "element face 4" "element face 2000000000" header "${ply_header}")
   file(WRITE "${WORK}/in.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
   run(3 "unreadable_input.*header announces 4 vertex records, 2000000000 face elements" in.ply)
+  # An element of no property and a negative count (found by the fuzzer: CGAL's reader looped over
+  # 2^64 empty items).
+  string(REPLACE "element face 4" "element ve0 -1 0\nelement face 4" header "${ply_header}")
+  file(WRITE "${WORK}/negative.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+  run(3 "unreadable_input.*header announces -1 ve0 elements" negative.ply)
+  string(REPLACE "element face 4" "element empty 1000000\nelement face 4" header "${ply_header}")
+  file(WRITE "${WORK}/empty.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+  run(3 "unreadable_input.*header announces 4 vertex records, 1000000 empty elements" empty.ply)
 elseif(CASE STREQUAL "scale_and_offset")
   # Solids of extreme sizes are meshed in a unit box: scaled by 2^1000 and 2^-1000 (printed exactly),
   # the same mesh; extreme scales and offsets mesh as well as the unit solid.

@@ -159,7 +159,9 @@ inline bool header_counts_fit(std::istream& in, std::uintmax_t bytes, std::strin
   auto fits = [&](const std::vector<std::pair<std::string, double>>& elements, double bytes_per_number,
                   const std::vector<int>& numbers) {
     double needed = 0;
-    for(std::size_t e = 0; e < elements.size(); ++e) needed += elements[e].second * numbers[e] * bytes_per_number;
+    // An element takes at least one number: the reader loops over the items of one with none.
+    for(std::size_t e = 0; e < elements.size(); ++e)
+      needed += elements[e].second * std::max(numbers[e], 1) * bytes_per_number;
     if(needed <= double(bytes)) return true;
     why = "its header announces";
     for(std::size_t e = 0; e < elements.size(); ++e)
@@ -225,7 +227,11 @@ inline bool header_counts_fit(std::istream& in, std::uintmax_t bytes, std::strin
         binary = name != "ascii";
       } else if(key == "element") {
         double n = 0;
-        if(fields >> name >> n && n >= 0) {
+        if(fields >> name >> n) {
+          if(!(n >= 0)) { // the reader would take it as a huge unsigned count
+            why = "its header announces " + std::to_string(static_cast<long long>(n)) + " " + name + " elements";
+            return false;
+          }
           elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
           numbers.push_back(0);
         }
