@@ -87,6 +87,10 @@ elseif(CASE STREQUAL "ply_counts_beyond_the_file")
   string(REPLACE "element face 4" "element empty 1000000\nelement face 4" header "${ply_header}")
   file(WRITE "${WORK}/empty.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
   run(3 "unreadable_input.*header announces 4 vertex records, 1000000 empty elements" empty.ply)
+  # A property before any element (also the fuzzer's: CGAL's reader took the last of no element).
+  string(REPLACE "element vertex 4" "elemen vertex 4" header "${ply_header}")
+  file(WRITE "${WORK}/orphan.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+  run(3 "unreadable_input.*header has a property before any element" orphan.ply)
 elseif(CASE STREQUAL "scale_and_offset")
   # Solids of extreme sizes are meshed in a unit box: scaled by 2^1000 and 2^-1000 (printed exactly),
   # the same mesh; extreme scales and offsets mesh as well as the unit solid.

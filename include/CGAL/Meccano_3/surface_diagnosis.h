@@ -235,8 +235,13 @@ inline bool header_counts_fit(std::istream& in, std::uintmax_t bytes, std::strin
           elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
           numbers.push_back(0);
         }
-      } else if(key == "property" && !numbers.empty())
+      } else if(key == "property") {
+        if(numbers.empty()) { // CGAL's reader would add it to the last element of none
+          why = "its header has a property before any element";
+          return false;
+        }
         ++numbers.back(); // a list counts once: its length is at least a number
+      }
     }
     return fits(elements, binary ? 1. : 2., numbers);
   }
