@@ -76,21 +76,22 @@ elseif(CASE STREQUAL "off_face_count_beyond_the_file")
   file(WRITE "${WORK}/fine.off" "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3")
   run(0 "accepted" fine.off --check)
 elseif(CASE STREQUAL "ply_counts_beyond_the_file")
-  string(REPLACE "element face 4" "element face 2000000000" header "${ply_header}")
-  file(WRITE "${WORK}/in.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
-  run(3 "unreadable_input.*header announces 4 vertex records, 2000000000 face elements" in.ply)
+  # expect_ply_header_refused(file, header line replaced, by, what the refusal says)
+  function(expect_ply_header_refused file from to regex)
+    string(REPLACE "${from}" "${to}" header "${ply_header}")
+    file(WRITE "${WORK}/${file}" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+    run(3 "unreadable_input.*${regex}" ${file})
+  endfunction()
+  expect_ply_header_refused(in.ply "element face 4" "element face 2000000000"
+                            "header announces 4 vertex records, 2000000000 face elements")
   # An element of no property and a negative count (found by the fuzzer: CGAL's reader looped over
-  # 2^64 empty items).
-  string(REPLACE "element face 4" "element ve0 -1 0\nelement face 4" header "${ply_header}")
-  file(WRITE "${WORK}/negative.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
-  run(3 "unreadable_input.*header announces -1 ve0 elements" negative.ply)
-  string(REPLACE "element face 4" "element empty 1000000\nelement face 4" header "${ply_header}")
-  file(WRITE "${WORK}/empty.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
-  run(3 "unreadable_input.*header announces 4 vertex records, 1000000 empty elements" empty.ply)
+  # 2^64 empty items), one of no property counted beyond the file.
+  expect_ply_header_refused(negative.ply "element face 4" "element ve0 -1 0\nelement face 4"
+                            "header announces -1 ve0 elements")
+  expect_ply_header_refused(empty.ply "element face 4" "element empty 1000000\nelement face 4"
+                            "header announces 4 vertex records, 1000000 empty elements")
   # A property before any element (also the fuzzer's: CGAL's reader took the last of no element).
-  string(REPLACE "element vertex 4" "elemen vertex 4" header "${ply_header}")
-  file(WRITE "${WORK}/orphan.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
-  run(3 "unreadable_input.*header has a property before any element" orphan.ply)
+  expect_ply_header_refused(orphan.ply "element vertex 4" "elemen vertex 4" "header has a property before any element")
 elseif(CASE STREQUAL "scale_and_offset")
   # Solids of extreme sizes are meshed in a unit box: scaled by 2^1000 and 2^-1000 (printed exactly),
   # the same mesh; extreme scales and offsets mesh as well as the unit solid.
