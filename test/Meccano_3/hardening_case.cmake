@@ -75,7 +75,7 @@ elseif(CASE STREQUAL "off_face_count_beyond_the_file")
   expect_absent(out.mesh)
   file(WRITE "${WORK}/fine.off" "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3")
   run(0 "accepted" fine.off --check)
-elseif(CASE STREQUAL "ply_counts_beyond_the_file")
+elseif(CASE STREQUAL "ply_header_malformed")
   # expect_ply_header_refused(file, header line replaced, by, what the refusal says)
   function(expect_ply_header_refused file from to regex)
     string(REPLACE "${from}" "${to}" header "${ply_header}")
@@ -92,6 +92,14 @@ elseif(CASE STREQUAL "ply_counts_beyond_the_file")
                             "header announces 4 vertex records, 1000000 empty elements")
   # A property before any element (also the fuzzer's: CGAL's reader took the last of no element).
   expect_ply_header_refused(orphan.ply "element vertex 4" "elemen vertex 4" "header has a property before any element")
+  # Integer coordinates (the fuzzer's: CGAL's reader takes them as floating-point unchecked), also
+  # as a list; integers elsewhere in a vertex are fine.
+  expect_ply_header_refused(int.ply "property float x" "property int32 x" "vertex coordinate x is of type int32")
+  expect_ply_header_refused(list.ply "property float z" "property list uchar float z" "vertex coordinate z is of type list")
+  string(REPLACE "property float z\n" "property float z\nproperty int32 w\n" header "${ply_header}")
+  string(REPLACE "0 0 0\n1 0 0\n0 1 0\n0 0 1\n" "0 0 0 7\n1 0 0 7\n0 1 0 7\n0 0 1 7\n" header "${header}")
+  file(WRITE "${WORK}/extra.ply" "${header}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+  run(0 "accepted" extra.ply --check)
 elseif(CASE STREQUAL "scale_and_offset")
   # Solids of extreme sizes are meshed in a unit box: scaled by 2^1000 and 2^-1000 (printed exactly),
   # the same mesh; extreme scales and offsets mesh as well as the unit solid.

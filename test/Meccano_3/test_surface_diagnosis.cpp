@@ -177,6 +177,51 @@ TEST(SurfaceDiagnosis, ZeroAreaFaceIsDegenerate)
   EXPECT_EQ(d.border_edges, 0u);
 }
 
+TEST(SurfaceDiagnosis, FaceCollapsedByMergingIsNotASurface)
+{
+  // Found by the fuzzer: merging the two corners at one place left no face, and it was accepted.
+  Soup s;
+  s.points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 0, 0)};
+  s.polygons = {{0, 1, 2}};
+  Mesh out;
+  const Surface_diagnosis d = diagnose(s, out);
+  EXPECT_EQ(d.status, Error_code::NOT_CLOSED) << d.message;
+  EXPECT_EQ(d.border_edges, 3u);
+  EXPECT_EQ(num_faces(out), 0u);
+}
+
+// A prism over a hexagon: two hexagonal caps and six quads.
+Soup hexagonal_prism()
+{
+  Soup s;
+  for(int z = 0; z < 2; ++z)
+    for(int i = 0; i < 6; ++i)
+      s.points.emplace_back(std::cos(i * CGAL_PI / 3), std::sin(i * CGAL_PI / 3), z);
+  s.polygons = {{5, 4, 3, 2, 1, 0}, {6, 7, 8, 9, 10, 11}};
+  for(std::size_t i = 0; i < 6; ++i)
+    s.polygons.push_back({i, (i + 1) % 6, 6 + (i + 1) % 6, 6 + i});
+  return s;
+}
+
+TEST(SurfaceDiagnosis, PolygonsAreTriangulatedWhenSimple)
+{
+  Mesh out;
+  const Surface_diagnosis d = diagnose(hexagonal_prism(), out);
+  EXPECT_EQ(d.status, Error_code::SUCCESS) << d.message;
+  EXPECT_EQ(d.triangulated_polygons, 8u);
+  EXPECT_EQ(num_faces(out), 20u);
+
+  // A cap vertex moved across the cap's centre: the hexagon crosses itself (found by the fuzzer:
+  // CGAL's triangulation of such a face writes out of bounds).
+  Soup crossed = hexagonal_prism();
+  crossed.points[6] = Point(-1.5, 0.2, 1);
+  const Surface_diagnosis c = diagnose(crossed, out);
+  EXPECT_EQ(c.status, Error_code::DEGENERATE_FACES) << c.message;
+  EXPECT_EQ(c.non_simple_polygons, 1u);
+  EXPECT_NE(c.message.find("not a simple polygon"), std::string::npos) << c.message;
+  EXPECT_EQ(num_faces(out), 0u);
+}
+
 TEST(SurfaceDiagnosis, SphereThroughItselfIsSelfIntersecting)
 {
   Soup s = icosphere(2);

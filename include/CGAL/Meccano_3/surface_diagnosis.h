@@ -62,6 +62,7 @@ struct Surface_diagnosis
   std::size_t components = 0;
   int genus = -1;                        ///< sum over the components; -1 when not computed
   std::size_t degenerate_faces = 0;      ///< zero area, or fewer than three distinct vertices
+  std::size_t non_simple_polygons = 0;   ///< polygons of more than 4 vertices that cannot be triangulated
   std::size_t self_intersecting_pairs = 0;
   bool self_intersections_checked = false;
 
@@ -69,6 +70,9 @@ struct Surface_diagnosis
 };
 
 namespace internal {
+
+// The largest polygon the check triangulates (its simplicity test is quadratic in the vertices).
+constexpr std::size_t max_triangulated_polygon = 10000;
 
 inline void describe_diagnosis(Surface_diagnosis& d)
 {
@@ -110,6 +114,11 @@ inline void describe_diagnosis(Surface_diagnosis& d)
            "genus " + std::to_string(d.genus) + " (a single-cube meccano needs genus 0)");
   if(d.degenerate_faces > 0)
     refuse(Error_code::DEGENERATE_FACES, plural(d.degenerate_faces, "face", "faces") + " of zero area");
+  if(d.non_simple_polygons > 0)
+    refuse(Error_code::DEGENERATE_FACES,
+           plural(d.non_simple_polygons, "face", "faces") + " of more than four vertices that " +
+             (d.non_simple_polygons == 1 ? "is" : "are") + " not a simple polygon in its plane (or has more than " +
+             std::to_string(max_triangulated_polygon) + " vertices): it cannot be triangulated");
   if(d.self_intersecting_pairs > 0)
     refuse(Error_code::SELF_INTERSECTING,
            "self-intersecting: " + plural(d.self_intersecting_pairs, "pair", "pairs") +
@@ -140,6 +149,83 @@ bool simplify_polygon(Polygon& polygon)
   return polygon.size() >= 3 && std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
 }
 
+// Whether a polygon of more than four vertices is simple, with a clearance, seen along its Newell
+// normal: then CGAL's triangulation of a face (a constrained Delaunay triangulation of the polygon in
+// that projection) gets no crossing or touching constraint, which it does not survive.
+template <class Point, class Polygon>
+bool is_simple_in_its_plane(const std::vector<Point>& points, const Polygon& polygon)
+{
+  const std::size_t k = polygon.size();
+  if(k > max_triangulated_polygon) return false;
+  std::vector<std::array<double, 3>> p(k);
+  for(std::size_t i = 0; i < k; ++i) {
+    const Point& point = points[polygon[i]];
+    p[i] = {CGAL::to_double(point.x()), CGAL::to_double(point.y()), CGAL::to_double(point.z())};
+  }
+  std::array<double, 3> n = {0, 0, 0};
+  for(std::size_t i = 0; i < k; ++i) {
+    const std::array<double, 3>& a = p[i], & b = p[(i + 1) % k];
+    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if(!(length > 0) || !std::isfinite(length)) return false;
+  for(double& c : n) c /= length;
+  // An orthonormal basis (u, v) of the plane orthogonal to n.
+  std::array<double, 3> u = std::abs(n[0]) < 0.6 ? std::array<double, 3>{0, -n[2], n[1]}
+                                                 : std::array<double, 3>{-n[1], n[0], 0};
+  const double u_length = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for(double& c : u) c /= u_length;
+  const std::array<double, 3> v = {n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]};
+  std::vector<std::array<double, 2>> q(k);
+  double extent = 0;
+  for(std::size_t i = 0; i < k; ++i) {
+    q[i] = {u[0] * p[i][0] + u[1] * p[i][1] + u[2] * p[i][2], v[0] * p[i][0] + v[1] * p[i][1] + v[2] * p[i][2]};
+    extent = std::max({extent, std::abs(q[i][0] - q[0][0]), std::abs(q[i][1] - q[0][1])});
+  }
+  const double clearance = 1e-9 * extent;
+  auto cross = [&](std::size_t a, std::size_t b, std::size_t c) {
+    return (q[b][0] - q[a][0]) * (q[c][1] - q[a][1]) - (q[b][1] - q[a][1]) * (q[c][0] - q[a][0]);
+  };
+  // The distance from vertex j to edge (a, b), compared with the clearance.
+  auto clear_of_edge = [&](std::size_t j, std::size_t a, std::size_t b) {
+    const double ex = q[b][0] - q[a][0], ey = q[b][1] - q[a][1];
+    const double wx = q[j][0] - q[a][0], wy = q[j][1] - q[a][1];
+    const double l2 = ex * ex + ey * ey;
+    const double t = l2 > 0 ? std::clamp((wx * ex + wy * ey) / l2, 0., 1.) : 0.;
+    const double dx = wx - t * ex, dy = wy - t * ey;
+    return dx * dx + dy * dy > clearance * clearance;
+  };
+  for(std::size_t a = 0; a < k; ++a) {
+    const std::size_t b = (a + 1) % k;
+    for(std::size_t j = 0; j < k; ++j)
+      if(j != a && j != b && !clear_of_edge(j, a, b)) return false;
+    // With every vertex clear of every other edge, two edges meet only by crossing.
+    for(std::size_t c = b + 1; c < k; ++c) {
+      const std::size_t e = (c + 1) % k;
+      if(e == a) continue;
+      const bool straddles = (cross(a, b, c) > 0) != (cross(a, b, e) > 0) &&
+                             (cross(c, e, a) > 0) != (cross(c, e, b) > 0);
+      if(straddles) return false;
+    }
+  }
+  return true;
+}
+
+// Keeps the polygons simplify_polygon() accepts; returns how many it dropped.
+template <class Polygon>
+std::size_t drop_degenerate_polygons(std::vector<Polygon>& polygons)
+{
+  std::vector<Polygon> kept;
+  kept.reserve(polygons.size());
+  for(Polygon& polygon : polygons)
+    if(simplify_polygon(polygon)) kept.push_back(std::move(polygon));
+  const std::size_t dropped = polygons.size() - kept.size();
+  polygons.swap(kept);
+  return dropped;
+}
+
 inline void set_topology(const Polygon_soup_topology& t, Surface_diagnosis& d)
 {
   d.edges = t.edges;
@@ -149,10 +235,12 @@ inline void set_topology(const Polygon_soup_topology& t, Surface_diagnosis& d)
   d.components = t.components;
 }
 
-// Whether the element counts that an OFF or PLY header announces fit in the file's `bytes`: CGAL's
-// OFF reader allocates them before it finds the file short. Each element takes at least a byte per
-// number in binary and two (a digit and a separator) in text. Other formats have no counts.
-inline bool header_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& why)
+// Whether an OFF or PLY header announces what CGAL's readers take safely. The element counts must fit
+// in the file's `bytes` (the OFF reader allocates them before it finds the file short): each element
+// takes at least a byte per number in binary and two (a digit and a separator) in text. A PLY
+// vertex's x, y and z must be floating-point (the reader casts them so, unchecked). Other formats
+// have no header.
+inline bool header_fits_reader(std::istream& in, std::uintmax_t bytes, std::string& why)
 {
   std::string word;
   if(!(in >> word)) return true;
@@ -217,14 +305,19 @@ inline bool header_counts_fit(std::istream& in, std::uintmax_t bytes, std::strin
     std::vector<std::pair<std::string, double>> elements;
     std::vector<int> numbers;
     bool binary = false;
-    std::string line;
-    while(std::getline(in, line) && line.compare(0, 10, "end_header") != 0) {
+    std::string line, element;
+    std::getline(in, line); // the rest of the first line
+    // Read as CGAL's reader does: the second line is the format whatever its first word, the header
+    // ends at a line whose first word is end_header.
+    for(int number = 2; std::getline(in, line); ++number) {
       std::istringstream fields(line);
       std::string key, name;
       fields >> key;
-      if(key == "format") {
+      if(number == 2) {
         fields >> name;
         binary = name != "ascii";
+      } else if(key == "end_header") {
+        break;
       } else if(key == "element") {
         double n = 0;
         if(fields >> name >> n) {
@@ -232,6 +325,7 @@ inline bool header_counts_fit(std::istream& in, std::uintmax_t bytes, std::strin
             why = "its header announces " + std::to_string(static_cast<long long>(n)) + " " + name + " elements";
             return false;
           }
+          element = name;
           elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
           numbers.push_back(0);
         }
@@ -241,6 +335,16 @@ inline bool header_counts_fit(std::istream& in, std::uintmax_t bytes, std::strin
           return false;
         }
         ++numbers.back(); // a list counts once: its length is at least a number
+        std::string type, count_type, item_type;
+        fields >> type;
+        if(type == "list") fields >> count_type >> item_type;
+        fields >> name;
+        const bool coordinate = (element == "vertex" || element == "vertices") &&
+                                (name == "x" || name == "y" || name == "z");
+        if(coordinate && type != "float" && type != "float32" && type != "double" && type != "float64") {
+          why = "its vertex coordinate " + name + " is of type " + type + ", not float or double";
+          return false;
+        }
       }
     }
     return fits(elements, binary ? 1. : 2., numbers);
@@ -289,13 +393,7 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
         return d;
       }
 
-  std::vector<Polygon> kept;
-  kept.reserve(polygons.size());
-  for(Polygon& polygon : polygons) {
-    if(internal::simplify_polygon(polygon)) kept.push_back(std::move(polygon));
-    else ++d.degenerate_faces;
-  }
-  polygons.swap(kept);
+  d.degenerate_faces += internal::drop_degenerate_polygons(polygons);
   d.isolated_points = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
   if(d.isolated_points > 0)
     d.notes.push_back("dropped " + std::to_string(d.isolated_points) + " points used by no face");
@@ -318,11 +416,14 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
     Surface_diagnosis m = d;
     std::vector<internal::Polygon_edge_use> merged_uses;
     if(merged > 0) {
+      // Merging can collapse a polygon's vertices (a face with two corners at one place).
+      m.degenerate_faces += internal::drop_degenerate_polygons(merged_polygons);
+      m.isolated_points += PMP::remove_isolated_points_in_polygon_soup(merged_points, merged_polygons);
       merged_uses = internal::sorted_edge_uses(merged_polygons);
       internal::set_topology(internal::polygon_soup_topology(merged_points.size(), merged_polygons, merged_uses), m);
     }
     const bool pure_soup = d.border_edges == d.edges;
-    if(merged > 0 && m.border_edges < d.border_edges &&
+    if(merged > 0 && !merged_polygons.empty() && m.border_edges < d.border_edges &&
        (pure_soup || m.non_manifold_edges + m.non_manifold_vertices <=
                        d.non_manifold_edges + d.non_manifold_vertices)) {
       d = m;
@@ -350,8 +451,14 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
   if(d.reoriented_polygons > 0)
     d.notes.push_back("flipped " + std::to_string(d.reoriented_polygons) +
                       " faces to agree with their neighbours");
-  for(const Polygon& polygon : polygons)
+  for(const Polygon& polygon : polygons) {
     if(polygon.size() > 3) ++d.triangulated_polygons;
+    if(polygon.size() > 4 && !internal::is_simple_in_its_plane(points, polygon)) ++d.non_simple_polygons;
+  }
+  if(d.non_simple_polygons > 0) {
+    internal::describe_diagnosis(d);
+    return d;
+  }
 
   PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
   if(d.triangulated_polygons > 0) {
@@ -420,7 +527,7 @@ Surface_diagnosis diagnose_surface_file(const std::string& path, TriangleMesh& o
     std::ifstream header(path, std::ios::binary);
     std::error_code size_error;
     const std::uintmax_t bytes = std::filesystem::file_size(path, size_error);
-    if(!size_error && !internal::header_counts_fit(header, bytes, why)) {
+    if(!size_error && !internal::header_fits_reader(header, bytes, why)) {
       d.status = Error_code::UNREADABLE_INPUT;
       d.message = "refused (unreadable_input): '" + path + "' is malformed: " + why;
       return d;

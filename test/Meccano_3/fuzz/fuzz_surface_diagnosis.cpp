@@ -46,7 +46,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   CGAL::Surface_mesh<CGAL::Epick::Point_3> surface;
   const CGAL::Meccano_3::Surface_diagnosis d = CGAL::Meccano_3::diagnose_surface_file(path, surface);
-  if(d.accepted() && num_faces(surface) == 0) __builtin_trap(); // accepted means a surface
+  if(d.accepted() && num_faces(surface) == 0) { // accepted means a surface
+    std::fprintf(stderr, "accepted with no face: %s\n", d.message.c_str());
+    __builtin_trap();
+  }
   std::remove(path.c_str());
   return 0;
 }
