@@ -221,6 +221,8 @@ bool distinct_paths(const Options& o, std::string& error)
 // the program removes its temporary files and leaves every existing file as it was.
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int s) { stop_signal = s; }
+// Where the run is, for the line that says where it stopped.
+std::string run_phase = "while reading the input";
 
 void catch_stop_signals()
 {
@@ -233,8 +235,8 @@ void catch_stop_signals()
 int stopped_by_signal()
 {
   const int s = stop_signal;
-  std::fprintf(stderr, "meccano_mesh_3: stopped by %s; no file written\n",
-               s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "SIGHUP");
+  std::fprintf(stderr, "meccano_mesh_3: stopped by %s %s; no file written\n",
+               s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : "SIGHUP", run_phase.c_str());
   return 128 + s;
 }
 
@@ -332,7 +334,9 @@ int run(int argc, char** argv)
   C3T3 c3t3;
   boost::unordered_map<C3T3::Vertex_handle, K::Point_3> cube_of;
   M3::Cube_surface_map<K> map;
+  run_phase = "while meshing";
   auto progress = [&](M3::Meccano_stage stage, const M3::Meccano_result& r) {
+    run_phase = std::string("while meshing (after the ") + M3::stage_name(stage) + ")";
     if(!o.quiet) std::fprintf(stderr, "  %-17s %7.3f s\n", M3::stage_name(stage), r.seconds_of(stage));
   };
   auto np = M3::parameters::parametrization_map(boost::make_assoc_property_map(cube_of))
@@ -373,6 +377,7 @@ int run(int argc, char** argv)
   }
 
   // The mesh as a soup (the C3T3's order), its parametrization, and the distance to the input.
+  run_phase = "while measuring the distance to the input";
   M3::Tetrahedron_soup<K::Point_3> soup, cube;
   boost::unordered_map<C3T3::Vertex_handle, std::uint32_t> index;
   M3::c3t3_to_tetrahedron_soup(c3t3, soup, &index);
@@ -381,6 +386,7 @@ int run(int argc, char** argv)
   const double hausdorff = M3::two_sided_Hausdorff_distance(soup.points, soup.boundary_triangles, surface, 20000);
 
   // Every file is written to a temporary first; the targets are replaced together, or none is.
+  run_phase = "while writing the files";
   bool written = true;
   auto write = [&](const std::string& file, auto&& writer) {
     if(!file.empty() && written && !stop_signal) written = files.write(file, writer);

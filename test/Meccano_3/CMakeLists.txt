@@ -115,10 +115,10 @@ set_tests_properties(cli_refused_input_writes_nothing cli_unreadable_input cli_u
                      cli_failure_writes_its_report_and_no_mesh cli_box_meccano PROPERTIES LABELS cli)
 
 # The fault campaign: malformed files, extreme scales, outputs that would clobber, a full disk, a
-# memory limit, unbounded repairs, a signal. Each case writes its own input (hardening_case.cmake).
+# memory limit, unbounded repairs, signals. Each case writes its own input (hardening_case.cmake).
 foreach(case obj_index_zero obj_index_past_the_last ply_index_negative ply_index_out_of_range
              off_counts_beyond_the_file off_face_count_beyond_the_file ply_header_malformed scale_and_offset output_is_the_input
-             outputs_name_one_file full_disk one_output_fails memory_limit repair_rounds_bounded interrupted)
+             outputs_name_one_file full_disk one_output_fails memory_limit repair_rounds_bounded signals)
   add_test(NAME cli_hardening_${case}
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} -DDATA_DIR=${MECCANO_DATA_DIR}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hardening/${case} -DCASE=${case}
