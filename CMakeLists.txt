@@ -15,8 +15,9 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
-# A build with AddressSanitizer and UndefinedBehaviorSanitizer for the tests (CI runs one); the
-# benchmarks but measure_mesh are left out of it, and -O1 keeps CGAL's headers quick to compile.
+# A build with AddressSanitizer and UndefinedBehaviorSanitizer for the tests (CI runs one, with
+# Clang: GCC takes several times as long on CGAL's headers with them); the benchmarks but
+# measure_mesh are left out of it, and -O1 keeps the compilation quick.
 option(MECCANO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(MECCANO_SANITIZE)
   add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

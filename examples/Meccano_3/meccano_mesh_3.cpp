@@ -295,6 +295,7 @@ std::string meccano_name(const M3::Meccano_result& r)
 // The program, without the restart and the last resort of main().
 int run(int argc, char** argv)
 {
+  catch_stop_signals();
   std::string error;
   const std::optional<Options> options = parse(argc, argv, error);
   if(!options) {
@@ -310,7 +311,6 @@ int run(int argc, char** argv)
     std::cerr << "meccano_mesh_3: " << error << "\n";
     return 2;
   }
-  catch_stop_signals();
 #ifdef CGAL_LINKED_WITH_TBB
   std::unique_ptr<tbb::global_control> threads;
   if(o.threads > 0)

@@ -197,7 +197,7 @@ elseif(CASE STREQUAL "repair_rounds_bounded")
     message(FATAL_ERROR "exit status ${status}: neither a mesh nor a failure that says why")
   endif()
 elseif(CASE STREQUAL "signals")
-  # SIGINT, SIGTERM and SIGHUP at several points of a run: early, in the middle, and three times while
+  # SIGINT, SIGTERM and SIGHUP at several points of a run: early (a 20th of the meshing), in the middle, and three times while
   # the files are written (aimed from a first run's times). A run the signal stops exits 128 + the
   # signal, says where it was, leaves the files that were there as they were and no temporary; one
   # that finished first wrote complete files.
@@ -231,7 +231,7 @@ elseif(CASE STREQUAL "signals")
   endfunction()
   expect_complete()
   set(stopped_while_writing 0)
-  foreach(shot "INT;130;100" "TERM;143;${meshed}/2" "HUP;129;${meshed}+${writing}/4" "INT;130;${meshed}+${writing}/2"
+  foreach(shot "INT;130;${meshed}/20" "TERM;143;${meshed}/2" "HUP;129;${meshed}+${writing}/4" "INT;130;${meshed}+${writing}/2"
                "TERM;143;${meshed}+${writing}*3/4")
     list(GET shot 0 signal)
     list(GET shot 1 expected)
