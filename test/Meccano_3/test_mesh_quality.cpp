@@ -2,6 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The quality toolkit against hand-computed values, the boundary checks, and the C3T3 round trip.
+// CGAL's own checks are on here, whatever the build type: the C3T3 is built through the TDS's
+// low-level calls, whose preconditions only a Debug build of a user's program would check otherwise.
+#undef NDEBUG
+#undef CGAL_NDEBUG
 
 #include "generated_shapes.h"
 

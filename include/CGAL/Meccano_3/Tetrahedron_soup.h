@@ -162,6 +162,7 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, const std::
   Tr& tr = c3t3.triangulation();
   auto& tds = tr.tds();
   tds.clear();
+  tds.set_dimension(3); // before the adjacencies, which CGAL's assertions check against it
 
   std::vector<Vertex_handle> handles(soup.points.size());
   tr.set_infinite_vertex(tds.create_vertex());
@@ -244,7 +245,6 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, const std::
       return fail(); // the boundary is not a closed manifold surface
     tds.set_adjacency(edges[i].cell, edges[i].face, edges[i + 1].cell, edges[i + 1].face);
   }
-  tds.set_dimension(3);
   c3t3.rescan_after_load_of_triangulation();
   if(vertex_handles) vertex_handles->swap(handles);
   return true;
