@@ -259,6 +259,31 @@ TEST(MeccanoMesh3, BoxMeccanoAndTheMeccanosTried)
   EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::box_elongation(0.5)).status, M3::Error_code::INVALID_PARAMETER);
 }
 
+// The optimizer's work is bounded by `max_work` vertex visits per vertex: within one sweep of it.
+TEST(MeccanoMesh3, OptimizerWorkBounded)
+{
+  const Mesh sphere = accepted(icosphere(3));
+  auto visits = [](const M3::Meccano_result& r) {
+    std::size_t v = 0;
+    for(const auto* run : {&r.untangling, &r.sliding})
+      for(std::size_t moved : run->moved_per_sweep) v += moved;
+    return double(v);
+  };
+  C3T3 c3t3;
+  const auto np = M3::parameters::relative_tolerance(0.004).meccano_cubes(std::array<int, 3>{1, 1, 1});
+  const auto free_run = CGAL::meccano_mesh_3(sphere, c3t3, np);
+  ASSERT_TRUE(free_run.success()) << free_run.message;
+  const double vertices = double(free_run.vertices);
+  ASSERT_GT(visits(free_run), 2. * vertices) << "the bound below must cut the work short";
+  const auto bounded = CGAL::meccano_mesh_3(sphere, c3t3, np.max_work(1.));
+  EXPECT_LE(visits(bounded), 2. * vertices);
+  EXPECT_GT(visits(bounded), 0.);
+  EXPECT_TRUE(bounded.success() || bounded.status == M3::Error_code::INVERTED_TETRAHEDRA) << bounded.message;
+  if(!bounded.success()) EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
+  for(double bad : {-1., std::nan("")})
+    EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, np.max_work(bad)).status, M3::Error_code::INVALID_PARAMETER);
+}
+
 // The full sweeps with the boundary sliding are what raise the mean quality.
 TEST(MeccanoMesh3, SlidingSweepsRaiseTheMeanQuality)
 {

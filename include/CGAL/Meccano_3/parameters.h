@@ -38,6 +38,7 @@ namespace internal_np {
   X(boundary_sliding)                                                                                 \
   X(sliding_sweeps)                                                                                   \
   X(repair_rounds)                                                                                    \
+  X(max_work)                                                                                         \
   X(parametrization_map)                                                                              \
   X(surface_map_output)                                                                               \
   X(visitor)                                                                                          \
