@@ -95,8 +95,7 @@ Meccano_result meccano_mesh_3_stages(const TriangleMesh& surface, C3T3& c3t3, co
   if(!(settings.tolerance >= 0) || !(settings.relative_tolerance > 0) || settings.max_level < 0 ||
      settings.max_sweeps < 0 || settings.sliding_sweeps < 0 || (settings.size && !(*settings.size > 0)) ||
      !cubes_in_range || !(settings.box_elongation >= 1) || settings.meccano_attempts < 1 ||
-     !(settings.retry_quality <= 1) || !(settings.max_memory >= 0) ||
-     !(settings.max_work >= 0))
+     !(settings.retry_quality <= 1) || !(settings.max_memory >= 0) || !(settings.max_work >= 0))
     return finish(M3::Error_code::INVALID_PARAMETER, "a tolerance, size, number of cubes or limit is out of range");
 
   // 1. The input check, on a copy that the method owns (triangulated, outward).
@@ -337,9 +336,9 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
   \cgalParamNEnd
   \cgalParamNBegin{max_work}
     \cgalParamDescription{a bound on the optimizer's work, repairs included: its vertex visits, per vertex of
-      the first mesh optimized (the meccanos tried after the first share `retry_work` times the first
-      one's visits); the optimization stops within one sweep of it, and tetrahedra it leaves inverted
-      make the status `INVERTED_TETRAHEDRA`}
+      the first mesh optimized (the meccanos tried after the first share `Meccano_3::defaults::retry_work`
+      times the first one's visits); the optimization stops within one sweep of it, and tetrahedra it
+      leaves inverted make the status `INVERTED_TETRAHEDRA`}
     \cgalParamType{`double`, at least 0}
     \cgalParamDefault{100 (the armadillo takes 8, CGAL's `part` 35)}
   \cgalParamNEnd
