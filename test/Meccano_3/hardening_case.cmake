@@ -197,23 +197,15 @@ elseif(CASE STREQUAL "repair_rounds_bounded")
     message(FATAL_ERROR "exit status ${status}: neither a mesh nor a failure that says why")
   endif()
 elseif(CASE STREQUAL "signals")
-  # SIGINT, SIGTERM and SIGHUP at several points of a run: early (a 20th of the meshing), in the middle, and three times while
-  # the files are written (aimed from a first run's times). A run the signal stops exits 128 + the
-  # signal, says where it was, leaves the files that were there as they were and no temporary; one
-  # that finished first wrote complete files.
-  function(now_ms var)
-    execute_process(COMMAND date +%s%3N OUTPUT_VARIABLE t OUTPUT_STRIP_TRAILING_WHITESPACE)
-    set(${var} ${t} PARENT_SCOPE)
-  endfunction()
+  # SIGINT, SIGTERM and SIGHUP at several points of a run: early (a 20th of the meshing), in the
+  # middle, and at the moment each output's temporary appears (watched for, not timed: on a loaded
+  # machine a timed shot misses the writing). A run the signal stops exits 128 + the signal, says
+  # where it was, leaves the files that were there as they were and no temporary; one that finished
+  # first wrote complete files.
   set(args ${DATA_DIR}/armadillo.off -o out.mesh --vtu out.vtu --stats out.json)
-  now_ms(start)
   run(0 "total [0-9]+\\.[0-9][0-9]" ${args})
-  now_ms(end)
   string(REGEX MATCH "total ([0-9]+)\\.([0-9][0-9])" _ "${output}")
   math(EXPR meshed "${CMAKE_MATCH_1} * 1000 + ${CMAKE_MATCH_2} * 10")
-  math(EXPR whole "${end} - ${start}")
-  math(EXPR writing "${whole} - ${meshed}")
-  message("run: ${whole} ms, of which ${meshed} ms meshing; the rest measures and writes")
   function(expect_complete) # by how the files end (the VTU's binary data hold NULs: not read whole)
     foreach(f "out.mesh;\nEnd\n$" "out.vtu;</VTKFile>\n$")
       list(GET f 0 name)
@@ -230,23 +222,48 @@ elseif(CASE STREQUAL "signals")
     endif()
   endfunction()
   expect_complete()
+  # signal_when.sh SIGNAL PATTERN program args...: the program replaces the shell (its signals as
+  # they were; a background job of a script would ignore SIGINT), while a watcher sends the signal
+  # once a file matching PATTERN exists, or gives up when the program has ended.
+  file(WRITE "${WORK}/signal_when.sh" [=[
+signal=$1 pattern=$2
+shift 2
+program=$$
+(
+  while read -r state < /proc/$program/stat 2>/dev/null; do
+    case "$state" in *") Z "*) exit 0 ;; esac
+    for f in $pattern; do
+      if [ -e "$f" ]; then kill -s "$signal" $program; exit 0; fi
+    done
+  done
+) > /dev/null 2>&1 &
+exec "$@"
+]=])
   set(stopped_while_writing 0)
-  foreach(shot "INT;130;${meshed}/20" "TERM;143;${meshed}/2" "HUP;129;${meshed}+${writing}/4" "INT;130;${meshed}+${writing}/2"
-               "TERM;143;${meshed}+${writing}*3/4")
+  foreach(shot "INT;130;${meshed}/20" "TERM;143;${meshed}/2" "HUP;129;.out.mesh.tmp-*" "INT;130;.out.vtu.tmp-*"
+               "TERM;143;.out.json.tmp-*")
     list(GET shot 0 signal)
     list(GET shot 1 expected)
     list(GET shot 2 at)
-    math(EXPR at "${at}")
-    math(EXPR seconds "${at} / 1000")
-    math(EXPR milliseconds "1000 + ${at} % 1000")
-    string(SUBSTRING "${milliseconds}" 1 3 milliseconds)
+    if(at MATCHES "tmp")
+      set(command sh signal_when.sh ${signal} "${at}")
+      set(writing TRUE)
+    else()
+      math(EXPR at "${at}")
+      math(EXPR seconds "${at} / 1000")
+      math(EXPR milliseconds "1000 + ${at} % 1000")
+      string(SUBSTRING "${milliseconds}" 1 3 milliseconds)
+      set(at "${seconds}.${milliseconds} s")
+      set(command timeout --preserve-status -s ${signal} ${seconds}.${milliseconds})
+      set(writing FALSE)
+    endif()
     file(WRITE "${WORK}/out.mesh" "kept")
     file(WRITE "${WORK}/out.vtu" "kept")
     file(REMOVE "${WORK}/out.json")
-    execute_process(COMMAND timeout --preserve-status -s ${signal} ${seconds}.${milliseconds} ${PROGRAM} ${args}
+    execute_process(COMMAND ${command} ${PROGRAM} ${args}
                     WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_QUIET)
     string(REGEX MATCH "stopped by SIG[A-Z]+ [^;]*; no file written" said "${err}")
-    message("SIG${signal} at ${seconds}.${milliseconds} s: ${status}, ${said}")
+    message("SIG${signal} at ${at}: ${status}, ${said}")
     if(status STREQUAL expected AND said MATCHES "^stopped by SIG${signal} ")
       expect_content(out.mesh "kept")
       expect_content(out.vtu "kept")
@@ -254,12 +271,13 @@ elseif(CASE STREQUAL "signals")
       if(said MATCHES "while writing the files")
         math(EXPR stopped_while_writing "${stopped_while_writing} + 1")
       endif()
-    elseif(status STREQUAL "0" AND at GREATER meshed)
+    elseif(status STREQUAL "0" AND writing)
       expect_complete()
     else()
       message(FATAL_ERROR "SIG${signal}: exit status ${status}, expected ${expected} and the line saying so: ${err}")
     endif()
   endforeach()
+  # The temporary of out.mesh appears before out.vtu's long write: that shot cannot miss.
   if(stopped_while_writing EQUAL 0)
     message(FATAL_ERROR "no signal arrived while the files were written")
   endif()
