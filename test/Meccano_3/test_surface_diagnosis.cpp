@@ -11,6 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -241,6 +244,116 @@ TEST(SurfaceDiagnosis, EmptyAndUnreadable)
   const std::string garbage = testing::TempDir() + "/garbage.off";
   std::ofstream(garbage) << "this is not a mesh\n";
   EXPECT_EQ(CGAL::Meccano_3::diagnose_surface_file(garbage, out).status, Error_code::UNREADABLE_INPUT);
+}
+
+// Binary files written byte by byte: the tetrahedron's points and faces.
+struct Binary_writer
+{
+  std::string bytes;
+  bool big_endian = true;
+  template <class T>
+  Binary_writer& put(T value)
+  {
+    char b[sizeof(T)];
+    std::memcpy(b, &value, sizeof(T));
+    if(big_endian) std::reverse(b, b + sizeof(T)); // the machine is little-endian (x86-64, AArch64)
+    bytes.append(b, sizeof(T));
+    return *this;
+  }
+  Binary_writer& text(const std::string& t)
+  {
+    bytes += t;
+    return *this;
+  }
+};
+
+const float tetrahedron_points[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+const std::int32_t tetrahedron_faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+
+// "OFF BINARY" (with normals if `normals`), the second face's count replaced by `second_count`.
+std::string binary_off(bool normals, std::int32_t second_count, std::int32_t points = 4)
+{
+  Binary_writer w;
+  w.text(normals ? "NOFF BINARY\n" : "OFF BINARY\n").put(points).put(std::int32_t(4)).put(std::int32_t(0));
+  for(const auto& p : tetrahedron_points)
+    for(int k = 0; k < (normals ? 6 : 3); ++k) w.put(k < 3 ? p[k] : 1.f);
+  for(int f = 0; f < 4; ++f) {
+    w.put(f == 1 ? second_count : std::int32_t(3));
+    for(std::int32_t v : tetrahedron_faces[f]) w.put(v);
+  }
+  return w.bytes;
+}
+
+// A PLY of the tetrahedron, its vertices with an extra uchar, its faces' lists counted by
+// `count_type`, the second face's count `second_count`.
+std::string ply(const std::string& format, const std::string& count_type, long long second_count)
+{
+  Binary_writer w;
+  w.big_endian = format == "binary_big_endian";
+  w.text("ply\nformat " + format + " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+         "property uchar quality\nelement face 4\nproperty list " + count_type + " int vertex_indices\nend_header\n");
+  for(const auto& p : tetrahedron_points) {
+    if(format == "ascii") {
+      w.text(std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + " 7\n");
+    } else {
+      w.put(p[0]).put(p[1]).put(p[2]).put(std::uint8_t(7));
+    }
+  }
+  for(int f = 0; f < 4; ++f) {
+    const long long n = f == 1 ? second_count : 3;
+    if(format == "ascii") {
+      w.text(std::to_string(n) + " " + std::to_string(tetrahedron_faces[f][0]) + " " + std::to_string(tetrahedron_faces[f][1]) +
+             " " + std::to_string(tetrahedron_faces[f][2]) + "\n");
+      continue;
+    }
+    if(count_type == "uchar") w.put(std::uint8_t(n));
+    else if(count_type == "int") w.put(std::int32_t(n));
+    else w.put(std::uint32_t(n));
+    for(std::int32_t v : tetrahedron_faces[f]) w.put(v);
+  }
+  return w.bytes;
+}
+
+Surface_diagnosis diagnose_bytes(const std::string& name, const std::string& bytes)
+{
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  Mesh out;
+  return CGAL::Meccano_3::diagnose_surface_file(path, out);
+}
+
+// A face's or a list's length beyond the file is refused before CGAL's reader allocates by it (it
+// took 16 GB and 40 s for a length of 2^31), in binary OFF and in every PLY format; the same files
+// with a sound length are read.
+TEST(SurfaceDiagnosis, LengthsBeyondTheFileRefusedBeforeReading)
+{
+  for(bool normals : {false, true}) {
+    EXPECT_EQ(diagnose_bytes("fine.off", binary_off(normals, 3)).status, Error_code::SUCCESS) << normals;
+    for(std::int32_t bad : {std::int32_t(0x7fffffff), std::int32_t(-5)}) {
+      const Surface_diagnosis d = diagnose_bytes("wide.off", binary_off(normals, bad));
+      EXPECT_EQ(d.status, Error_code::UNREADABLE_INPUT);
+      EXPECT_NE(d.message.find("is malformed: face 1 announces " + std::to_string(bad) + " vertices"), std::string::npos) << d.message;
+    }
+  }
+  // The keyword ends at any character but a letter or a digit, as CGAL's reader scans it (the fuzzer's).
+  const Surface_diagnosis glued = diagnose_bytes(
+    "glued.off", "OFF\x8a" "4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3000000000 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_NE(glued.message.find("is malformed: face 1 announces 3000000000 vertices"), std::string::npos) << glued.message;
+  const Surface_diagnosis counts = diagnose_bytes("counts.off", binary_off(false, 3, 100000000));
+  EXPECT_NE(counts.message.find("its header announces 100000000 points, 4 faces, more than its"), std::string::npos) << counts.message;
+  for(const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"})
+    for(const std::string count_type : {"uchar", "int", "uint"}) {
+      EXPECT_EQ(diagnose_bytes("fine.ply", ply(format, count_type, 3)).status, Error_code::SUCCESS) << format << " " << count_type;
+      if(count_type == "uchar") continue; // at most 255: always read
+      for(long long bad : {4294967280ll, -5ll}) {
+        if(count_type == "uint" && bad < 0) continue;
+        const long long announced = format != "ascii" && count_type == "int" && bad > 0 ? -16 : bad;
+        const Surface_diagnosis d = diagnose_bytes("wide.ply", ply(format, count_type, bad));
+        EXPECT_EQ(d.status, Error_code::UNREADABLE_INPUT) << format << " " << count_type << " " << bad;
+        EXPECT_NE(d.message.find("is malformed: face 1's list announces " + std::to_string(announced) + " vertices"),
+                  std::string::npos) << d.message;
+      }
+    }
 }
 
 TEST(SurfaceDiagnosis, MeshInputGoesThroughTheSameCheck)

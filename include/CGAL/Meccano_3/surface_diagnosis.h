@@ -10,6 +10,7 @@
 
 #include <CGAL/Meccano_3/Error_code.h>
 #include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
+#include <CGAL/Meccano_3/internal/surface_file_counts.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -235,123 +236,6 @@ inline void set_topology(const Polygon_soup_topology& t, Surface_diagnosis& d)
   d.components = t.components;
 }
 
-// Whether an OFF or PLY header announces what CGAL's readers take safely. The element counts must fit
-// in the file's `bytes` (the OFF reader allocates them before it finds the file short): each element
-// takes at least a byte per number in binary and two (a digit and a separator) in text. A PLY
-// vertex's x, y and z must be floating-point (the reader casts them so, unchecked). Other formats
-// have no header.
-inline bool header_fits_reader(std::istream& in, std::uintmax_t bytes, std::string& why)
-{
-  std::string word;
-  if(!(in >> word)) return true;
-  auto fits = [&](const std::vector<std::pair<std::string, double>>& elements, double bytes_per_number,
-                  const std::vector<int>& numbers) {
-    double needed = 0;
-    // An element takes at least one number: the reader loops over the items of one with none.
-    for(std::size_t e = 0; e < elements.size(); ++e)
-      needed += elements[e].second * std::max(numbers[e], 1) * bytes_per_number;
-    if(needed <= double(bytes)) return true;
-    why = "its header announces";
-    for(std::size_t e = 0; e < elements.size(); ++e)
-      why += (e ? ", " : " ") + std::to_string(static_cast<long long>(elements[e].second)) + " " + elements[e].first;
-    why += ", more than its " + std::to_string(bytes) + " bytes can hold";
-    return false;
-  };
-  if(word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0) {
-    // The counts follow, after comments; "OFF BINARY" files hold 3 floats per point.
-    std::string token;
-    std::vector<double> counts;
-    bool binary = false;
-    while(counts.size() < 2 && in >> token) {
-      if(token[0] == '#') {
-        std::getline(in, token);
-        continue;
-      }
-      if(token == "BINARY") {
-        binary = true;
-        continue;
-      }
-      char* end = nullptr;
-      const double n = std::strtod(token.c_str(), &end);
-      if(*end != '\0' || !(n >= 0)) return true; // not counts: the reader says what is wrong
-      counts.push_back(n);
-    }
-    if(counts.size() < 2) return true;
-    if(!fits({{"points", counts[0]}, {"faces", counts[1]}}, binary ? 4. : 2., {3, 4})) return false;
-    if(binary) return true;
-    // Each face's own count too (the reader sizes the face by it): after the rest of the counts'
-    // line and a line per point, a face's count cannot exceed half the bytes left.
-    std::string line;
-    std::getline(in, line);
-    for(double k = 0; k < counts[0] && std::getline(in, line);)
-      if(line.find_first_not_of(" \t\r") != std::string::npos && line[line.find_first_not_of(" \t\r")] != '#') ++k;
-    for(double f = 0; f < counts[1] && std::getline(in, line);) {
-      std::istringstream fields(line);
-      double n = 0;
-      if(!(fields >> n)) continue; // an empty or comment line
-      const std::streamoff at = in.tellg();
-      const double left = at < 0 ? double(line.size()) : double(bytes) - double(at) + double(line.size()) + 1;
-      if(n > left / 2) {
-        why = "face " + std::to_string(static_cast<long long>(f)) + " announces " +
-              std::to_string(static_cast<long long>(n)) + " vertices, more than the file's last " +
-              std::to_string(static_cast<long long>(left)) + " bytes can hold";
-        return false;
-      }
-      ++f;
-    }
-    return true;
-  }
-  if(word == "ply") {
-    std::vector<std::pair<std::string, double>> elements;
-    std::vector<int> numbers;
-    bool binary = false;
-    std::string line, element;
-    std::getline(in, line); // the rest of the first line
-    // Read as CGAL's reader does: the second line is the format whatever its first word, the header
-    // ends at a line whose first word is end_header.
-    for(int number = 2; std::getline(in, line); ++number) {
-      std::istringstream fields(line);
-      std::string key, name;
-      fields >> key;
-      if(number == 2) {
-        fields >> name;
-        binary = name != "ascii";
-      } else if(key == "end_header") {
-        break;
-      } else if(key == "element") {
-        double n = 0;
-        if(fields >> name >> n) {
-          if(!(n >= 0)) { // the reader would take it as a huge unsigned count
-            why = "its header announces " + std::to_string(static_cast<long long>(n)) + " " + name + " elements";
-            return false;
-          }
-          element = name;
-          elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
-          numbers.push_back(0);
-        }
-      } else if(key == "property") {
-        if(numbers.empty()) { // CGAL's reader would add it to the last element of none
-          why = "its header has a property before any element";
-          return false;
-        }
-        ++numbers.back(); // a list counts once: its length is at least a number
-        std::string type, count_type, item_type;
-        fields >> type;
-        if(type == "list") fields >> count_type >> item_type;
-        fields >> name;
-        const bool coordinate = (element == "vertex" || element == "vertices") &&
-                                (name == "x" || name == "y" || name == "z");
-        if(coordinate && type != "float" && type != "float32" && type != "double" && type != "float64") {
-          why = "its vertex coordinate " + name + " is of type " + type + ", not float or double";
-          return false;
-        }
-      }
-    }
-    return fits(elements, binary ? 1. : 2., numbers);
-  }
-  return true;
-}
-
 } // namespace internal
 
 /// \ingroup PkgMeccano3Ref
@@ -527,7 +411,7 @@ Surface_diagnosis diagnose_surface_file(const std::string& path, TriangleMesh& o
     std::ifstream header(path, std::ios::binary);
     std::error_code size_error;
     const std::uintmax_t bytes = std::filesystem::file_size(path, size_error);
-    if(!size_error && !internal::header_fits_reader(header, bytes, why)) {
+    if(!size_error && !internal::counts_fit_file(header, bytes, why)) {
       d.status = Error_code::UNREADABLE_INPUT;
       d.message = "refused (unreadable_input): '" + path + "' is malformed: " + why;
       return d;

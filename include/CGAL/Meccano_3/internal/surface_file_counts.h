@@ -1,0 +1,282 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Whether the counts an OFF or PLY file announces fit in the file, checked before CGAL's readers
+// allocate by them: they size the point and face arrays by the header's counts, a face by its own
+// count and a PLY list by its length, and only then find the file short.
+
+#ifndef CGAL_MECCANO_3_INTERNAL_SURFACE_FILE_COUNTS_H
+#define CGAL_MECCANO_3_INTERNAL_SURFACE_FILE_COUNTS_H
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <cstdint>
+#include <istream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Meccano_3 {
+namespace internal {
+
+inline std::string count_text(double n) { return std::to_string(static_cast<long long>(n)); }
+
+// Whether elements of the given counts, each of at least `numbers` numbers (one at least: the
+// readers loop over the items of an element of none) of `bytes_per_number` bytes, fit in `bytes`.
+inline bool elements_fit(const std::vector<std::pair<std::string, double>>& elements, const std::vector<int>& numbers,
+                         double bytes_per_number, std::uintmax_t bytes, std::string& why)
+{
+  double needed = 0;
+  for(std::size_t e = 0; e < elements.size(); ++e) needed += elements[e].second * std::max(numbers[e], 1) * bytes_per_number;
+  if(needed <= double(bytes)) return true;
+  why = "its header announces";
+  for(std::size_t e = 0; e < elements.size(); ++e) why += (e ? ", " : " ") + count_text(elements[e].second) + " " + elements[e].first;
+  why += ", more than its " + std::to_string(bytes) + " bytes can hold";
+  return false;
+}
+
+// Whether the length a face or list announces (`what` n) fits in the `left` bytes of the file,
+// each item taking `item_bytes`.
+inline bool length_fits(const std::string& what, double n, double item_bytes, double left, std::string& why)
+{
+  if(n >= 0 && n * item_bytes <= left) return true;
+  why = what + " announces " + count_text(n) + (n < 0 ? " vertices" : " vertices, more than the file's last " + count_text(left) + " bytes can hold");
+  return false;
+}
+
+inline double bytes_left(std::istream& in, std::uintmax_t bytes)
+{
+  const std::streamoff at = in.tellg();
+  return at < 0 ? 0. : double(bytes) - double(at);
+}
+
+// Big-endian 32-bit integer, as binary OFF stores them.
+inline bool read_big_endian_int32(std::istream& in, std::int32_t& value)
+{
+  unsigned char b[4];
+  if(!in.read(reinterpret_cast<char*>(b), 4)) return false;
+  value = static_cast<std::int32_t>(std::uint32_t(b[0]) << 24 | std::uint32_t(b[1]) << 16 | std::uint32_t(b[2]) << 8 | b[3]);
+  return true;
+}
+
+// OFF, after its keyword (`prefix` is what comes before "OFF": ST, C, N, 4, n) and the rest of its
+// line, `rest_of_line`.
+inline bool off_counts_fit(std::istream& in, const std::string& prefix, const std::string& rest_of_line,
+                           std::uintmax_t bytes, std::string& why)
+{
+  // The words after the keyword, as CGAL's reader takes them: on the keyword's line, then on the
+  // next ones, comments skipped. `from_line` tells where the last one came from.
+  std::istringstream line(rest_of_line);
+  bool from_line = true;
+  auto next = [&](std::string& token) {
+    for(;;) {
+      if(from_line && !(line >> token)) from_line = false;
+      if(!from_line && !(in >> token)) return false;
+      if(token[0] != '#') return true;
+      if(from_line) line.setstate(std::ios::eofbit);
+      else std::getline(in, token);
+    }
+  };
+  std::string token;
+  if(!next(token)) return true;
+  if(token == "BINARY") {
+    // Big-endian: the counts, then per point (3 + w) floats, as many for its normal, (2 + w) for its
+    // texture coordinates, then per face its count and its indices (CGAL's reader reads no colours).
+    if(!from_line) std::getline(in, token);
+    if(prefix.find('n') != std::string::npos) return true; // not read by CGAL: it says so
+    const int w = prefix.find('4') != std::string::npos;
+    const int floats = (3 + w) * (prefix.find('N') != std::string::npos ? 2 : 1) +
+                       (prefix.compare(0, 2, "ST") == 0 ? 2 + w : 0);
+    std::int32_t points = 0, faces = 0, edges = 0;
+    if(!read_big_endian_int32(in, points) || !read_big_endian_int32(in, faces) || !read_big_endian_int32(in, edges))
+      return true; // the reader finds the file short
+    if(points < 0 || faces < 0) {
+      why = "its header announces " + count_text(points) + " points, " + count_text(faces) + " faces";
+      return false;
+    }
+    if(!elements_fit({{"points", points}, {"faces", faces}}, {floats, 1}, 4., bytes, why)) return false;
+    in.ignore(std::streamsize(points) * floats * 4);
+    for(std::int32_t f = 0; f < faces; ++f) {
+      std::int32_t n = 0;
+      if(!read_big_endian_int32(in, n)) return true;
+      if(!length_fits("face " + count_text(f), n, 4., bytes_left(in, bytes), why)) return false;
+      in.ignore(std::streamsize(n) * 4);
+    }
+    return true;
+  }
+  // Text: the counts, each element taking at least a digit and a separator per number.
+  std::vector<double> counts;
+  do {
+    char* end = nullptr;
+    const double n = std::strtod(token.c_str(), &end);
+    if(*end != '\0' || !(n >= 0)) return true; // not counts: the reader says what is wrong
+    counts.push_back(n);
+  } while(counts.size() < 2 && next(token));
+  if(counts.size() < 2) return true;
+  if(!elements_fit({{"points", counts[0]}, {"faces", counts[1]}}, {3, 4}, 2., bytes, why)) return false;
+  // Each face's own count too: after the rest of the counts' line and a line per point, a face's
+  // count cannot exceed half the bytes left.
+  std::string text;
+  if(!from_line) std::getline(in, text);
+  for(double k = 0; k < counts[0] && std::getline(in, text);)
+    if(text.find_first_not_of(" \t\r") != std::string::npos && text[text.find_first_not_of(" \t\r")] != '#') ++k;
+  for(double f = 0; f < counts[1] && std::getline(in, text);) {
+    std::istringstream fields(text);
+    double n = 0;
+    if(!(fields >> n)) continue; // an empty or comment line
+    const double left = in.tellg() < 0 ? double(text.size()) : bytes_left(in, bytes) + double(text.size()) + 1;
+    if(!length_fits("face " + count_text(f), n, 2., left, why)) return false;
+    ++f;
+  }
+  return true;
+}
+
+// PLY, after its first line: the header's elements must fit in the file, a vertex's x, y and z must
+// be floating-point (the reader casts them so, unchecked), and every list's length must fit in what
+// is left of the file.
+inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& why)
+{
+  struct Property
+  {
+    int bytes = 0;      // of a scalar, or of a list's items (0: a type the reader refuses)
+    int count_bytes = 0; // of a list's length; 0 for a scalar
+    bool signed_count = false;
+  };
+  auto type_bytes = [](const std::string& type) {
+    for(const auto& [name, size] : std::vector<std::pair<const char*, int>>{
+          {"char", 1}, {"int8", 1}, {"uchar", 1}, {"uint8", 1}, {"short", 2}, {"int16", 2}, {"ushort", 2},
+          {"uint16", 2}, {"int", 4}, {"int32", 4}, {"uint", 4}, {"uint32", 4}, {"float", 4}, {"float32", 4},
+          {"double", 8}, {"float64", 8}})
+      if(type == name) return size;
+    return 0;
+  };
+  std::vector<std::pair<std::string, double>> elements;
+  std::vector<std::vector<Property>> properties;
+  std::vector<int> numbers;
+  std::string format, line, element;
+  // Read as CGAL's reader does: the second line is the format whatever its first word, the header
+  // ends at a line whose first word is end_header.
+  for(int number = 2; std::getline(in, line); ++number) {
+    std::istringstream fields(line);
+    std::string key, name;
+    fields >> key;
+    if(number == 2) {
+      fields >> format;
+    } else if(key == "end_header") {
+      break;
+    } else if(key == "element") {
+      double n = 0;
+      if(fields >> name >> n) {
+        if(!(n >= 0)) { // the reader would take it as a huge unsigned count
+          why = "its header announces " + count_text(n) + " " + name + " elements";
+          return false;
+        }
+        element = name;
+        elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
+        properties.emplace_back();
+        numbers.push_back(0);
+      }
+    } else if(key == "property") {
+      if(numbers.empty()) { // CGAL's reader would add it to the last element of none
+        why = "its header has a property before any element";
+        return false;
+      }
+      ++numbers.back(); // a list counts once: its length is at least a number
+      std::string type, count_type, item_type;
+      fields >> type;
+      Property p;
+      if(type == "list") {
+        fields >> count_type >> item_type;
+        p.count_bytes = type_bytes(count_type);
+        p.signed_count = count_type.find('u') == std::string::npos;
+        p.bytes = p.count_bytes ? type_bytes(item_type) : 0;
+      } else {
+        p.bytes = type_bytes(type);
+      }
+      properties.back().push_back(p);
+      fields >> name;
+      const bool coordinate = (element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z");
+      if(coordinate && type != "float" && type != "float32" && type != "double" && type != "float64") {
+        why = "its vertex coordinate " + name + " is of type " + type + ", not float or double";
+        return false;
+      }
+    }
+  }
+  const bool binary = format != "ascii";
+  if(!elements_fit(elements, numbers, binary ? 1. : 2., bytes, why)) return false;
+  // The records, walked as the reader reads them, each list's length checked before it is skipped.
+  const bool big_endian = format == "binary_big_endian";
+  auto read_count = [&](const Property& p, double& n) {
+    unsigned char b[8];
+    if(!in.read(reinterpret_cast<char*>(b), p.count_bytes)) return false;
+    std::uint64_t u = 0;
+    for(int i = 0; i < p.count_bytes; ++i) u |= std::uint64_t(b[big_endian ? p.count_bytes - 1 - i : i]) << (8 * i);
+    const bool negative = p.signed_count && (u >> (8 * p.count_bytes - 1)) != 0;
+    n = negative ? double(u) - double(std::uint64_t(1) << (8 * p.count_bytes - 1)) * 2 : double(u);
+    return true;
+  };
+  std::string token;
+  for(std::size_t e = 0; e < elements.size(); ++e) {
+    const auto& ps = properties[e];
+    if(std::any_of(ps.begin(), ps.end(), [](const Property& p) { return p.bytes == 0; })) return true; // the reader refuses
+    const bool lists = std::any_of(ps.begin(), ps.end(), [](const Property& p) { return p.count_bytes > 0; });
+    if(binary && !lists) { // fixed-size records
+      std::streamsize record = 0;
+      for(const Property& p : ps) record += p.bytes;
+      in.ignore(record * std::streamsize(elements[e].second));
+      continue;
+    }
+    for(double k = 0; k < elements[e].second; ++k)
+      for(const Property& p : ps) {
+        double n = 1;
+        if(binary) {
+          if(p.count_bytes && !read_count(p, n)) return true; // the reader finds the file short
+        } else {
+          if(!(in >> token)) return true;
+          if(p.count_bytes) n = std::strtod(token.c_str(), nullptr);
+        }
+        if(p.count_bytes == 0) {
+          if(binary) in.ignore(p.bytes);
+          continue;
+        }
+        if(!length_fits(elements[e].first.substr(0, elements[e].first.find(' ')) + " " + count_text(k) + "'s list", n,
+                        binary ? p.bytes : 2., bytes_left(in, bytes), why))
+          return false;
+        if(binary) {
+          in.ignore(std::streamsize(n) * p.bytes);
+        } else {
+          for(double i = 0; i < n && in >> token; ++i) {}
+        }
+      }
+  }
+  return true;
+}
+
+// Whether an OFF or PLY file announces only what CGAL's readers take safely (see above). Other
+// formats have no counts to check.
+inline bool counts_fit_file(std::istream& in, std::uintmax_t bytes, std::string& why)
+{
+  // The keyword as CGAL's OFF reader scans it: after blank space and comment lines, the letters and
+  // digits up to the first other character, which it drops.
+  char c = 0;
+  std::string rest;
+  while(in >> c && c == '#') std::getline(in, rest);
+  if(!in) return true;
+  std::string word(1, c);
+  rest.clear();
+  while(in.get(c) && std::isalnum(static_cast<unsigned char>(c))) word += c;
+  if(in && c != '\n') std::getline(in, rest);
+  if(word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0)
+    return off_counts_fit(in, word.substr(0, word.size() - 3), rest, bytes, why);
+  if(word == "ply") return ply_counts_fit(in, bytes, why);
+  return true;
+}
+
+} // namespace internal
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_INTERNAL_SURFACE_FILE_COUNTS_H
