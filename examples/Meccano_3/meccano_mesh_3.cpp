@@ -52,31 +52,35 @@ namespace M3 = CGAL::Meccano_3;
 struct Options
 {
   std::string input, mesh_file, vtu_file, parametrization_file, stats_file, patches_file, flattened_file;
-  std::optional<double> tolerance, relative_tolerance, max_memory_gib;
+  std::optional<double> tolerance, relative_tolerance, max_memory_gib, max_work;
   std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds;
   std::optional<std::array<int, 3>> cubes;
   int threads = 0;
   bool quiet = false, check = false, no_sliding = false;
 };
 
+// A default as the library's constant reads (0.001, not 0.001000).
+std::string number_text(double x)
+{
+  std::ostringstream text;
+  text << x;
+  return text.str();
+}
+
 // The options' defaults are the library's.
 const std::string usage = std::string() +
   "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]\n"
   "                      [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
-  "                      [--repair-rounds R] [--no-sliding] [--cubes N0,N1,N2] [--max-memory GIB]\n"
-  "                      [--threads N] [--quiet] [--check]\n"
+  "                      [--repair-rounds R] [--max-work W] [--no-sliding] [--cubes N0,N1,N2]\n"
+  "                      [--max-memory GIB] [--threads N] [--quiet] [--check]\n"
   "  INPUT                  closed genus-zero surface (OFF, OBJ, STL, PLY, ...)\n"
   "  -o OUT.mesh            the tetrahedral mesh (Medit), boundary triangles referenced by cube face id\n"
   "  --vtu OUT.vtu          the mesh for ParaView, with per-cell quality and per-vertex cube point\n"
   "  --parametrization F    the same tetrahedra with every vertex at its point of the unit cube\n"
   "  --tolerance ABS        surface approximation tolerance, in the input's units\n"
   "  --relative-tolerance R tolerance as a fraction of the bounding-box diagonal (default " +
-  [] {
-    std::ostringstream text;
-    text << M3::defaults::relative_tolerance;
-    return text.str();
-  }() + ")\n"
+  number_text(M3::defaults::relative_tolerance) + ")\n"
   "  --stats OUT.json       figures of every stage\n"
   "  --patches OUT.ply      the surface partitioned into six patches (face property patch = cube face id)\n"
   "  --flattened OUT.off    the partitioned surface with every vertex at its point on the unit cube\n"
@@ -84,14 +88,12 @@ const std::string usage = std::string() +
   "  --max-sweeps S         sweeps of each untangling and smoothing run (default " + std::to_string(M3::defaults::max_sweeps) + ")\n"
   "  --sliding-sweeps S     sweeps over every vertex with the boundary sliding (default " + std::to_string(M3::defaults::sliding_sweeps) + ")\n"
   "  --repair-rounds R      rounds of bisecting the tetrahedra left inverted (default " + std::to_string(M3::defaults::repair_rounds) + ")\n"
+  "  --max-work W           the optimizer's vertex visits, repairs included, at most W per vertex of the\n"
+  "                         first mesh optimized (default " + number_text(M3::defaults::max_work) + ")\n"
   "  --no-sliding           keep the boundary vertices where the face maps put them\n"
   "  --cubes N0,N1,N2       the meccano as a box of N0 x N1 x N2 cubes along the solid's axes, each in [1, 64],\n"
   "                         4096 cubes at most\n"
-  "                         (default: the cube, or a box for a solid at least " + [] {
-    std::ostringstream text;
-    text << M3::defaults::box_elongation;
-    return text.str();
-  }() + " times longer than thick)\n"
+  "                         (default: the cube, or a box for a solid at least " + number_text(M3::defaults::box_elongation) + " times longer than thick)\n"
   "  --max-memory GIB       stop before the mesh would need more memory than this many GiB (default: three\n"
   "                         quarters of the machine's memory)\n"
   "  --threads N            number of threads (default: all cores)\n"
@@ -111,11 +113,11 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
     }
     return argv[++i];
   };
-  auto positive = [&](const char* text, const char* name) -> std::optional<double> {
+  auto number = [&](const char* text, const std::string& name, bool zero_allowed) -> std::optional<double> {
     char* end = nullptr;
     const double x = std::strtod(text, &end);
-    if(end == text || *end != '\0' || !(x > 0) || !std::isfinite(x)) {
-      error = std::string(name) + " must be a positive number, not '" + text + "'";
+    if(end == text || *end != '\0' || !(zero_allowed ? x >= 0 : x > 0) || !std::isfinite(x)) {
+      error = name + " must be a " + (zero_allowed ? "non-negative" : "positive") + " number, not '" + text + "'";
       return std::nullopt;
     }
     return x;
@@ -138,11 +140,14 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--patches"       ? o.patches_file
        : a == "--flattened"     ? o.flattened_file
                                 : o.parametrization_file) = v;
-    } else if(a == "--tolerance" || a == "--relative-tolerance" || a == "--max-memory") {
+    } else if(a == "--tolerance" || a == "--relative-tolerance" || a == "--max-memory" || a == "--max-work") {
       if(!(v = value(i))) return std::nullopt;
-      auto x = positive(v, a.c_str());
+      auto x = number(v, a, a == "--max-work");
       if(!x) return std::nullopt;
-      (a == "--tolerance" ? o.tolerance : a == "--max-memory" ? o.max_memory_gib : o.relative_tolerance) = *x;
+      (a == "--tolerance"    ? o.tolerance
+       : a == "--max-memory" ? o.max_memory_gib
+       : a == "--max-work"   ? o.max_work
+                             : o.relative_tolerance) = *x;
     } else if(a == "--threads" || a == "--max-level" || a == "--max-sweeps" || a == "--sliding-sweeps" ||
               a == "--repair-rounds") {
       if(!(v = value(i))) return std::nullopt;
@@ -348,6 +353,7 @@ int run(int argc, char** argv)
               .max_sweeps(o.max_sweeps.value_or(M3::defaults::max_sweeps))
               .sliding_sweeps(o.sliding_sweeps.value_or(M3::defaults::sliding_sweeps))
               .repair_rounds(o.repair_rounds.value_or(M3::defaults::repair_rounds))
+              .max_work(o.max_work.value_or(M3::defaults::max_work))
               .boundary_sliding(!o.no_sliding)
               .stop_requested([] { return stop_signal != 0; })
               .max_memory(o.max_memory_gib ? *o.max_memory_gib * double(1u << 30)

@@ -97,6 +97,15 @@ add_test(NAME cli_usage_error
 add_test(NAME cli_cubes_usage_error
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--cubes;0,1,1;x.off"
                  -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=--cubes must be three whole numbers" -P ${MECCANO_EXPECT_RUN})
+# The optimizer's work bound reaches the library: with none, the tangles the relocation leaves stay.
+add_test(NAME cli_max_work
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=${MECCANO_DATA_DIR}/sphere.off;--max-work;0;-o;sphere.mesh"
+                 -DEXPECTED_STATUS=5 "-DEXPECTED_REGEX=inverted_tetrahedra: [0-9]+ tetrahedra are left inverted"
+                 "-DABSENT_FILES=sphere.mesh" -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/cli_max_work
+                 -P ${MECCANO_EXPECT_RUN})
+add_test(NAME cli_max_work_usage_error
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--max-work;-1;x.off"
+                 -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=--max-work must be a non-negative number, not '-1'" -P ${MECCANO_EXPECT_RUN})
 # A failed run says where it failed and writes its report, but no mesh.
 add_test(NAME cli_failure_writes_its_report_and_no_mesh
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
@@ -112,7 +121,8 @@ add_test(NAME cli_box_meccano
                  -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=meccano a box of 2 x 1 x 1 cubes.*0 after optimization"
                  -P ${MECCANO_EXPECT_RUN})
 set_tests_properties(cli_refused_input_writes_nothing cli_unreadable_input cli_usage_error cli_cubes_usage_error
-                     cli_failure_writes_its_report_and_no_mesh cli_box_meccano PROPERTIES LABELS cli)
+                     cli_max_work cli_max_work_usage_error cli_failure_writes_its_report_and_no_mesh cli_box_meccano
+                     PROPERTIES LABELS cli)
 
 # The fault campaign: malformed files, extreme scales, outputs that would clobber, a full disk, a
 # memory limit, unbounded repairs, signals. Each case writes its own input (hardening_case.cmake).
