@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstdint>
 #include <istream>
@@ -53,12 +54,15 @@ inline double bytes_left(std::istream& in, std::uintmax_t bytes)
   return at < 0 ? 0. : double(bytes) - double(at);
 }
 
-// Big-endian 32-bit integer, as binary OFF stores them.
-inline bool read_big_endian_int32(std::istream& in, std::int32_t& value)
+// An integer of `size` bytes (1 to 8) in the file's byte order: binary OFF's big-endian 32-bit
+// counts, a binary PLY list's length.
+inline bool read_integer(std::istream& in, int size, bool big_endian, bool is_signed, double& value)
 {
-  unsigned char b[4];
-  if(!in.read(reinterpret_cast<char*>(b), 4)) return false;
-  value = static_cast<std::int32_t>(std::uint32_t(b[0]) << 24 | std::uint32_t(b[1]) << 16 | std::uint32_t(b[2]) << 8 | b[3]);
+  unsigned char b[8];
+  if(!in.read(reinterpret_cast<char*>(b), size)) return false;
+  std::uint64_t u = 0;
+  for(int i = 0; i < size; ++i) u |= std::uint64_t(b[big_endian ? size - 1 - i : i]) << (8 * i);
+  value = is_signed && (u >> (8 * size - 1)) != 0 ? double(u) - std::ldexp(1., 8 * size) : double(u);
   return true;
 }
 
@@ -90,18 +94,18 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
     const int w = prefix.find('4') != std::string::npos;
     const int floats = (3 + w) * (prefix.find('N') != std::string::npos ? 2 : 1) +
                        (prefix.compare(0, 2, "ST") == 0 ? 2 + w : 0);
-    std::int32_t points = 0, faces = 0, edges = 0;
-    if(!read_big_endian_int32(in, points) || !read_big_endian_int32(in, faces) || !read_big_endian_int32(in, edges))
-      return true; // the reader finds the file short
+    auto int32 = [&](double& value) { return read_integer(in, 4, true, true, value); };
+    double points = 0, faces = 0, edges = 0;
+    if(!int32(points) || !int32(faces) || !int32(edges)) return true; // the reader finds the file short
     if(points < 0 || faces < 0) {
       why = "its header announces " + count_text(points) + " points, " + count_text(faces) + " faces";
       return false;
     }
     if(!elements_fit({{"points", points}, {"faces", faces}}, {floats, 1}, 4., bytes, why)) return false;
     in.ignore(std::streamsize(points) * floats * 4);
-    for(std::int32_t f = 0; f < faces; ++f) {
-      std::int32_t n = 0;
-      if(!read_big_endian_int32(in, n)) return true;
+    for(double f = 0; f < faces; ++f) {
+      double n = 0;
+      if(!int32(n)) return true;
       if(!length_fits("face " + count_text(f), n, 4., bytes_left(in, bytes), why)) return false;
       in.ignore(std::streamsize(n) * 4);
     }
@@ -153,7 +157,8 @@ inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& 
       if(type == name) return size;
     return 0;
   };
-  std::vector<std::pair<std::string, double>> elements;
+  std::vector<std::pair<std::string, double>> elements; // for the header's message, and the counts
+  std::vector<std::string> names;
   std::vector<std::vector<Property>> properties;
   std::vector<int> numbers;
   std::string format, line, element;
@@ -176,6 +181,7 @@ inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& 
         }
         element = name;
         elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
+        names.push_back(name);
         properties.emplace_back();
         numbers.push_back(0);
       }
@@ -209,15 +215,6 @@ inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& 
   if(!elements_fit(elements, numbers, binary ? 1. : 2., bytes, why)) return false;
   // The records, walked as the reader reads them, each list's length checked before it is skipped.
   const bool big_endian = format == "binary_big_endian";
-  auto read_count = [&](const Property& p, double& n) {
-    unsigned char b[8];
-    if(!in.read(reinterpret_cast<char*>(b), p.count_bytes)) return false;
-    std::uint64_t u = 0;
-    for(int i = 0; i < p.count_bytes; ++i) u |= std::uint64_t(b[big_endian ? p.count_bytes - 1 - i : i]) << (8 * i);
-    const bool negative = p.signed_count && (u >> (8 * p.count_bytes - 1)) != 0;
-    n = negative ? double(u) - double(std::uint64_t(1) << (8 * p.count_bytes - 1)) * 2 : double(u);
-    return true;
-  };
   std::string token;
   for(std::size_t e = 0; e < elements.size(); ++e) {
     const auto& ps = properties[e];
@@ -233,7 +230,8 @@ inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& 
       for(const Property& p : ps) {
         double n = 1;
         if(binary) {
-          if(p.count_bytes && !read_count(p, n)) return true; // the reader finds the file short
+          if(p.count_bytes && !read_integer(in, p.count_bytes, big_endian, p.signed_count, n))
+            return true; // the reader finds the file short
         } else {
           if(!(in >> token)) return true;
           if(p.count_bytes) n = std::strtod(token.c_str(), nullptr);
@@ -242,8 +240,7 @@ inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& 
           if(binary) in.ignore(p.bytes);
           continue;
         }
-        if(!length_fits(elements[e].first.substr(0, elements[e].first.find(' ')) + " " + count_text(k) + "'s list", n,
-                        binary ? p.bytes : 2., bytes_left(in, bytes), why))
+        if(!length_fits(names[e] + " " + count_text(k) + "'s list", n, binary ? p.bytes : 2., bytes_left(in, bytes), why))
           return false;
         if(binary) {
           in.ignore(std::streamsize(n) * p.bytes);
