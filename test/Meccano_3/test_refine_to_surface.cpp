@@ -147,6 +147,30 @@ TEST(RefineToSurface, RefusesACoarsenedMesh)
   EXPECT_NE(report.message.find("coarsened"), std::string::npos) << report.message;
 }
 
+// A stop between rounds leaves a conforming mesh whose report measures it: the leaves bisected in the
+// last round were measured before the stop, so the report reads no error it has not computed.
+TEST(RefineToSurface, StopLeavesAMeasuredConformingMesh)
+{
+  const auto s = mapped(accepted(star_blob(4)));
+  M3::Surface_refinement_options options;
+  options.tolerance = 0.002 * s->diagonal;
+  Nested_mesh full;
+  const auto complete = M3::refine_to_surface(full, s->map, options);
+  ASSERT_EQ(complete.status, M3::Error_code::SUCCESS) << complete.message;
+  ASSERT_GT(complete.rounds, 4);
+  int calls = 0;
+  options.stop_requested = [&] { return ++calls == 4; };
+  Nested_mesh mesh;
+  const auto report = M3::refine_to_surface(mesh, s->map, options);
+  EXPECT_EQ(report.status, M3::Error_code::INTERRUPTED) << report.message;
+  EXPECT_EQ(report.rounds, 4);
+  EXPECT_EQ(report.tetrahedra, mesh.number_of_leaves());
+  EXPECT_LT(report.tetrahedra, complete.tetrahedra);
+  EXPECT_GT(report.max_error, options.tolerance) << "four rounds do not reach the tolerance";
+  EXPECT_LT(report.max_error, 2 * s->diagonal);
+  expect_conforming(mesh);
+}
+
 TEST(RefineToSurface, Limits)
 {
   const auto s = mapped(accepted(star_blob(4)));

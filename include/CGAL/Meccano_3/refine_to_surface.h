@@ -69,7 +69,8 @@ struct Surface_refinement_options
   std::size_t max_tetrahedra = 50000000;
   /// What `max_tetrahedra` stands for in the refinement's messages (a memory limit may have set it).
   std::string max_tetrahedra_reason;
-  /// Checked before every round: the refinement stops with `INTERRUPTED` when it returns true.
+  /// Checked after every round's measure: the refinement stops with `INTERRUPTED` when it returns
+  /// true, and the report holds the figures of the mesh as it is.
   std::function<bool()> stop_requested;
 };
 
@@ -110,16 +111,17 @@ public:
     report.surface_points = points_.size();
     std::size_t new_from = 0; // elements with this index or more are new since the last round
     for(;;) {
-      if(options_.stop_requested && options_.stop_requested()) {
-        report.status = Error_code::INTERRUPTED;
-        report.message = "stopped at the caller's request";
-        break;
-      }
       ++report.rounds;
       const std::size_t end = mesh_.element_index_end();
       descend_points(new_from);
       const std::size_t marked = evaluate_faces(new_from);
       new_from = end;
+      // Here, between evaluating and bisecting, every leaf has its error, which the report measures.
+      if(options_.stop_requested && options_.stop_requested()) {
+        report.status = Error_code::INTERRUPTED;
+        report.message = "stopped at the caller's request";
+        break;
+      }
       if(marked == 0) {
         // The other limits bisect too, and a bisected face can be farther from the surface than its
         // parent: what they create is measured in the next round.
