@@ -289,9 +289,10 @@ std::string meccano_name(const M3::Meccano_result& r)
   std::string name = n[0] == 1 && n[1] == 1 && n[2] == 1
                        ? "the cube"
                        : "a box of " + std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) + " cubes";
+  if(r.partition.by_normals) name += ", its patches the solid's faces";
   if(r.attempts.size() > 1) {
     std::size_t k = 0;
-    while(k + 1 < r.attempts.size() && r.attempts[k].cubes != n) ++k;
+    while(k + 1 < r.attempts.size() && (r.attempts[k].cubes != n || r.attempts[k].by_normals != r.partition.by_normals)) ++k;
     name += " (number " + std::to_string(k + 1) + " of the " + std::to_string(r.attempts.size()) + " meccanos tried)";
   }
   return name;

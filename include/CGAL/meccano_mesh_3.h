@@ -194,7 +194,10 @@ vertices' points on the cube [0,1]^3 (the volume parametrization) go to the name
 2. split the surface into six patches with the cube's face structure (conformalized mean curvature
    flow to a sphere, central projection onto the cube, repairs and straightened borders), and map each
    patch one-to-one onto its face with Floater's mean value parametrization: this is the bijection
-   phi between the cube's boundary and the surface;
+   phi between the cube's boundary and the surface. A solid whose faces mostly lie along three
+   orthogonal directions (a CAD solid: half of its area within 10 degrees of them) has each meccano
+   tried first along those directions with the patches labelled by its normals: they are then its
+   own faces, the cube's edges its sharp edges;
 3. start from the cube in six Kuhn tetrahedra (each cube of a box in six, all with the same diagonal);
 4. refine it by Kossaczky's conforming bisection until phi of its boundary triangulation
    approximates the surface within the tolerance;
@@ -265,7 +268,7 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamDescription{the meccano as a block of n0 x n1 x n2 unit cubes along its three axes (a box
       meccano); {1, 1, 1} is the cube. The patches of the surface are balanced by the box's face areas.
       The parametrization is still given in [0,1]^3: the box scaled by 1/n_i along axis i. When given, it
-      is the only meccano tried}
+      is the only meccano tried (with both partitions for a solid whose faces lie along three directions)}
     \cgalParamType{an array of three integers in [1, 64], such as `std::array<int,3>`, 4096 cubes at most}
     \cgalParamDefault{the meccanos of `Meccano_3::meccano_candidates()`, tried in turn}
   \cgalParamNEnd
@@ -332,11 +335,11 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamDescription{how many times the tetrahedra still inverted, when the optimizer makes no more
       progress on them, are bisected and optimized again}
     \cgalParamType{`int`}
-    \cgalParamDefault{1}
+    \cgalParamDefault{3}
   \cgalParamNEnd
   \cgalParamNBegin{max_work}
     \cgalParamDescription{a bound on the optimizer's work, repairs included: its vertex visits, per vertex of
-      the first mesh optimized (the meccanos tried after the first share `Meccano_3::defaults::retry_work`
+      the first mesh optimized (each meccano tried after the first may take `Meccano_3::defaults::retry_work`
       times the first one's visits); the optimization stops within one sweep of it, and tetrahedra it
       leaves inverted make the status `INVERTED_TETRAHEDRA`}
     \cgalParamType{`double`, at least 0}

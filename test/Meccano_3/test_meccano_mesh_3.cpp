@@ -284,6 +284,24 @@ TEST(MeccanoMesh3, OptimizerWorkBounded)
     EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, np.max_work(bad)).status, M3::Error_code::INVALID_PARAMETER);
 }
 
+// A CAD solid turned off the coordinate axes (a square spool, sharp concave edges around its shaft):
+// meshed first along its faces, with its faces as the patches, valid and within the tolerance.
+TEST(MeccanoMesh3, CadSolidMeshedAlongItsFaces)
+{
+  const std::array<double, 3> k{2. / 3., -1. / 3., 2. / 3.};
+  const Mesh spool = accepted(turned(square_spool(), k, 0.9));
+  const auto m = mesh(spool, 0.001);
+  ASSERT_TRUE(m->result.success()) << m->result.message;
+  ASSERT_FALSE(m->result.attempts.empty());
+  EXPECT_TRUE(m->result.attempts.front().by_normals);
+  EXPECT_TRUE(m->result.partition.by_normals);
+  EXPECT_EQ(m->result.placement.aligned_area, 1.);
+  const std::array<double, 3> shaft = rotated({1., 0., 0.}, k, 0.9);
+  const auto& axis = m->result.placement.axes[0];
+  EXPECT_NEAR(std::abs(axis[0] * shaft[0] + axis[1] * shaft[1] + axis[2] * shaft[2]), 1., 1e-9) << "the longest axis along the shaft";
+  expect_valid(*m, spool, "turned square spool", 0.15);
+}
+
 // The full sweeps with the boundary sliding are what raise the mean quality.
 TEST(MeccanoMesh3, SlidingSweepsRaiseTheMeanQuality)
 {
@@ -303,26 +321,21 @@ class GenusZeroModelMesh : public testing::TestWithParam<std::string>
 {};
 
 // The models the method does not yet mesh to the full promise at the default tolerance (see the
-// README). Those left with inverted tetrahedra must say so and return nothing; the others are valid
-// and within the tolerance, with a minimum quality at least the floor measured here.
+// README): valid and within the tolerance, with a minimum quality at least the floor measured here.
 struct Known_exception
 {
-  bool inverted_left;
   double min_quality_floor;
   const char* reason;
 };
 
 const std::map<std::string, Known_exception>& known_exceptions()
 {
-  static const char* crease = "sharp concave edges: tetrahedra across the crease stay inverted on every meccano tried";
-  static const char* tangled = "the untangling leaves tangles on every meccano tried";
+  static const char* pocket = "a CAD block with a pocket and steps: flattened tetrahedra at its concave edges";
   static const char* bend = "bent and elongated: nearly flat tetrahedra in the bend, every box fails in the partition";
   static const char* cad = "sharp edges and corners of a CAD solid flatten the tetrahedra along them";
   static const std::map<std::string, Known_exception> exceptions = {
-    {"spool.off", {true, 0., crease}},         {"oblong.off", {true, 0., tangled}},
-    {"oblong-shuffled.off", {true, 0., tangled}}, {"u.off", {false, 0.00001, bend}},
-    {"cross_quad.off", {false, 0.13, cad}},    {"colored_tetra.ply", {false, 0.13, cad}},
-    {"part.off", {false, 0.11, cad}}};
+    {"oblong.off", {0.05, pocket}}, {"oblong-shuffled.off", {0.05, pocket}}, {"u.off", {0.00009, bend}},
+    {"colored_tetra.ply", {0.13, cad}}};
   return exceptions;
 }
 
@@ -332,16 +345,7 @@ TEST_P(GenusZeroModelMesh, MeshedWithinToleranceAndValid)
   const auto m = mesh(surface, 0.001);
   const auto exception = known_exceptions().find(GetParam());
   if(exception == known_exceptions().end()) return expect_valid(*m, surface, GetParam(), 0.15);
-  const Known_exception& e = exception->second;
-  if(e.inverted_left && !m->result.success()) {
-    // Never a broken mesh as a success: the error, and an empty C3T3.
-    EXPECT_EQ(m->result.status, M3::Error_code::INVERTED_TETRAHEDRA) << GetParam() << ": " << e.reason;
-    EXPECT_GT(m->result.inverted_after_optimization, 0u) << GetParam();
-    EXPECT_EQ(m->c3t3.number_of_cells_in_complex(), 0u) << GetParam();
-    EXPECT_EQ(m->c3t3.triangulation().number_of_vertices(), 0u) << GetParam();
-    return;
-  }
-  expect_valid(*m, surface, GetParam(), e.min_quality_floor);
+  expect_valid(*m, surface, GetParam() + " (" + exception->second.reason + ")", exception->second.min_quality_floor);
 }
 
 INSTANTIATE_TEST_SUITE_P(CGALData, GenusZeroModelMesh, testing::ValuesIn(genus_zero_models()),
@@ -362,19 +366,12 @@ TEST_P(StressShapeMesh, MeshedWithinToleranceAndValid)
 {
   const Stress_shape& shape = stress_family()[GetParam()];
   static const std::map<std::string, Known_exception> exceptions = {
-    {"thin_ears", {false, 0.05, "ears 1/50 of the body thick: the worst tetrahedra are where they join the body"}},
-    {"blob_on_pedestal", {true, 0., "a sharp concave crease: tetrahedra across it stay inverted"}}};
+    {"thin_ears", {0.05, "ears 1/50 of the body thick: the worst tetrahedra are where they join the body"}}};
   const Mesh surface = accepted(shape.soup);
   const auto m = mesh(surface, 0.001);
   const auto exception = exceptions.find(shape.name);
   if(exception == exceptions.end()) return expect_valid(*m, surface, shape.name, 0.1);
-  const Known_exception& e = exception->second;
-  if(e.inverted_left && !m->result.success()) {
-    EXPECT_EQ(m->result.status, M3::Error_code::INVERTED_TETRAHEDRA) << shape.name << ": " << e.reason;
-    EXPECT_EQ(m->c3t3.number_of_cells_in_complex(), 0u) << shape.name;
-    return;
-  }
-  expect_valid(*m, surface, shape.name, e.min_quality_floor);
+  expect_valid(*m, surface, shape.name + " (" + exception->second.reason + ")", exception->second.min_quality_floor);
 }
 
 INSTANTIATE_TEST_SUITE_P(Stress, StressShapeMesh, testing::Range(std::size_t(0), stress_family().size()),

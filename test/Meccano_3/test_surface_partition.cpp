@@ -5,6 +5,7 @@
 // cube, and the face maps, with every check, on CGAL's closed genus-zero models and generated shapes.
 
 #include "meccano_test_data.h"
+#include "stress_shapes.h"
 
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/Meccano_placement.h>
@@ -16,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <numeric>
+#include <set>
 #include <random>
 
 namespace {
@@ -112,6 +114,69 @@ void expect_partition_and_maps(const Mesh& m, const std::string& name)
   EXPECT_LT(worst_round_trip, 1e-6) << name;
 }
 
+// The crossings of a segment that starts on an edge of the parameter triangulation, walked from
+// either triangle of the edge (the one the segment leaves at once too: rounding puts the start on
+// either side), are those of every edge of the face it crosses.
+void expect_crossings_from_either_side(const Mesh& m, const std::string& name)
+{
+  const Arrays a = arrays_of(m);
+  M3::Partition_options options;
+  options.axes = M3::place_meccano<K>(m).axes;
+  M3::Surface_partition partition;
+  ASSERT_EQ(M3::partition_surface(a.points, a.triangles, partition, options).status, M3::Error_code::SUCCESS) << name;
+  M3::Cube_surface_map<K> map;
+  ASSERT_EQ(map.build(partition).status, M3::Error_code::SUCCESS) << name;
+  const auto& cube = map.cube_points();
+  const auto& triangles = map.triangles();
+  M3::internal::Triangle_surface adjacency;
+  adjacency.points = map.surface_points();
+  adjacency.triangles = triangles;
+  ASSERT_TRUE(adjacency.build_adjacency());
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(0.05, 0.95);
+  std::size_t segments = 0, crossings = 0;
+  for(std::uint32_t h = 0; h < adjacency.opposite.size(); h += 7) {
+    const std::uint32_t t = h / 3, n = adjacency.opposite[h] / 3;
+    const int f = map.patches()[t];
+    if(map.patches()[n] != f) continue;
+    const int u = (face_axis(f) + 1) % 3, w = (face_axis(f) + 2) % 3;
+    auto orient = [&](const Vec3& p, const Vec3& q, const Vec3& r) { return face_orient(f, p, q, r); };
+    const std::uint32_t p = adjacency.source(h), q = adjacency.target(h);
+    const double x = unit(random);
+    const Vec3 start = (1. - x) * cube[p] + x * cube[q];
+    Vec3 end = start;
+    end[u] = unit(random);
+    end[w] = unit(random);
+    // Every edge of the face the segment crosses, but the one it starts on.
+    std::set<std::pair<std::uint32_t, std::uint32_t>> crossed;
+    for(std::uint32_t k = 0; k < triangles.size(); ++k) {
+      if(map.patches()[k] != f) continue;
+      for(int i = 0; i < 3; ++i) {
+        const std::uint32_t c = triangles[k][i], d = triangles[k][(i + 1) % 3];
+        if(std::minmax(c, d) == std::minmax(p, q)) continue;
+        const double sc = orient(start, end, cube[c]), sd = orient(start, end, cube[d]);
+        const double ss = orient(cube[c], cube[d], start), se = orient(cube[c], cube[d], end);
+        if(sc * sd < 0 && ss * se < 0 && -ss / (se - ss) > 1e-6) crossed.insert(std::minmax(c, d));
+      }
+    }
+    for(std::uint32_t hint : {t, n}) {
+      std::size_t found = 0;
+      map.for_each_crossing(f, start, end, hint, [&](const Vec3&, double s) { found += s > 1e-6; });
+      EXPECT_EQ(found, crossed.size()) << name << ": from triangle " << hint << " of the edge " << p << "-" << q;
+    }
+    ++segments;
+    crossings += crossed.size();
+  }
+  EXPECT_GT(segments, 50u) << name;
+  EXPECT_GT(crossings, segments) << name;
+}
+
+TEST(CubeSurfaceMap, CrossingsFromEitherSideOfAnEdge)
+{
+  expect_crossings_from_either_side(accepted(icosphere(3)), "sphere");
+  expect_crossings_from_either_side(accepted(box(6)), "box");
+}
+
 class GenusZeroModel : public testing::TestWithParam<std::string>
 {};
 
@@ -185,6 +250,102 @@ TEST(MeccanoPlacement, BoxesForElongatedSolids)
   EXPECT_EQ(p.to_solid({1., 1., 1.}), (std::array<double, 3>{{3., 1., 2.}}));
   EXPECT_EQ(p.face_cells(0), 2.);
   EXPECT_EQ(p.face_cells(2), 3.);
+}
+
+// The frame along the faces of a turned box of 3 x 2 x 1: its edges' directions, longest first, with
+// every triangle aligned; a sphere's normals are aligned with no frame.
+TEST(MeccanoPlacement, FrameAlongTheFaces)
+{
+  const Vec3 k = (1. / std::sqrt(14.)) * Vec3{1., 2., 3.};
+  const double angle = 0.7;
+  const Mesh m = accepted(turned(box_between(Point(0, 0, 0), Point(1, 3, 2)), k, angle));
+  std::vector<Vec3> normals;
+  std::vector<double> areas;
+  M3::internal::face_normals(m, normals, areas);
+  double aligned = 0;
+  const std::array<Vec3, 3> axes =
+    M3::internal::by_decreasing_extent(m, M3::internal::normal_aligned_axes(normals, areas, M3::place_meccano<K>(m).axes, aligned));
+  EXPECT_EQ(aligned, 1.);
+  const std::array<Vec3, 3> edges{rotated({0., 1., 0.}, k, angle), rotated({0., 0., 1.}, k, angle), rotated({1., 0., 0.}, k, angle)};
+  for(int i = 0; i < 3; ++i) EXPECT_NEAR(std::abs(dot(axes[i], edges[i])), 1., 1e-9) << "axis " << i;
+  EXPECT_NEAR(dot(cross(axes[0], axes[1]), axes[2]), 1., 1e-12) << "right-handed";
+  const std::array<double, 3> extents = M3::internal::extents_along(m, axes);
+  EXPECT_NEAR(extents[0], 3., 1e-9);
+  EXPECT_NEAR(extents[1], 2., 1e-9);
+  EXPECT_NEAR(extents[2], 1., 1e-9);
+
+  const Mesh sphere = accepted(icosphere(4));
+  normals.clear();
+  areas.clear();
+  M3::internal::face_normals(sphere, normals, areas);
+  M3::internal::normal_aligned_axes(normals, areas, M3::place_meccano<K>(sphere).axes, aligned);
+  EXPECT_LT(aligned, M3::defaults::face_alignment);
+}
+
+// The patches labelled by the normals: a box's are its six faces, cut at its edges and corners.
+TEST(SurfacePartition, ByNormalsTheBoxFacesAreThePatches)
+{
+  const Mesh m = accepted(box_between(Point(0, 0, 0), Point(3, 2, 1)));
+  const Arrays a = arrays_of(m);
+  M3::Partition_options options;
+  options.label_by_normals = true;
+  M3::Surface_partition partition;
+  const M3::Partition_report report = M3::partition_surface(a.points, a.triangles, partition, options);
+  ASSERT_EQ(report.status, M3::Error_code::SUCCESS) << report.message;
+  EXPECT_TRUE(report.by_normals);
+  EXPECT_EQ(report.relabelled_triangles, 0u);
+  EXPECT_EQ(report.flow_steps, 0) << "no flow to the sphere";
+  for(std::size_t t = 0; t < partition.triangles.size(); ++t) {
+    const auto& v = partition.triangles[t];
+    const Vec3 n = cross(partition.points[v[1]] - partition.points[v[0]], partition.points[v[2]] - partition.points[v[0]]);
+    const int f = partition.patch[t], axis = M3::internal::face_axis(f);
+    EXPECT_GT(std::abs(n[axis]), 0.);
+    EXPECT_EQ(n[axis] > 0, M3::internal::face_side(f) == 1) << "triangle " << t;
+  }
+  for(int c = 0; c < 8; ++c) {
+    const Vec3& p = partition.points[partition.corners[c]];
+    EXPECT_EQ(p, (Vec3{c & 1 ? 3. : 0., c & 2 ? 2. : 0., c & 4 ? 1. : 0.})) << "corner " << c;
+  }
+}
+
+// The islands of a square spool's normals (a shaft between two flanges): each flange's inner face
+// (its normal along the shaft) and rims are pieces of patches elsewhere. Keeping opposite patches
+// apart, both orders give compatible partitions: the smallest pieces first make each flange whole
+// the cap of its end; the largest first share each inner face out among the shaft's four sides.
+TEST(SurfacePartition, IslandsMergedKeepingOppositesApart)
+{
+  const Arrays a = arrays_of(accepted(square_spool()));
+  M3::internal::Triangle_surface s;
+  s.points.assign(a.points.begin(), a.points.end());
+  s.triangles = a.triangles;
+  ASSERT_TRUE(s.build_adjacency());
+  std::vector<double> area(s.triangles.size());
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) area[f] = s.area(f);
+  const std::array<Vec3, 3> axes{{{1., 0., 0.}, {0., 1., 0.}, {0., 0., 1.}}};
+  for(auto order : {M3::internal::Island_merge::SMALLEST_FIRST, M3::internal::Island_merge::LARGEST_FIRST}) {
+    const bool smallest = order == M3::internal::Island_merge::SMALLEST_FIRST;
+    std::vector<std::uint8_t> label(s.triangles.size());
+    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = M3::internal::label_of_direction(axes, s.normal(f));
+    M3::internal::merge_islands(s, area, label, order);
+    const M3::Partition_check check = M3::check_partition(s, label);
+    ASSERT_TRUE(check.compatible) << check.problem << (smallest ? " (smallest first)" : " (largest first)");
+    std::array<std::array<std::size_t, 7>, 2> on_inner_face{}; // per flange, triangles by patch
+    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+      const Vec3 n = s.normal(f), p = s.points[s.triangles[f][0]];
+      if(n[1] == 0 && n[2] == 0 && std::abs(std::abs(p[0]) - 1.2) < 1e-12) ++on_inner_face[p[0] > 0][label[f]];
+    }
+    for(int flange = 0; flange < 2; ++flange) {
+      const int cap = flange == 1 ? 1 : 2; // the patch of the flange's end
+      if(smallest) {
+        EXPECT_GT(on_inner_face[flange][cap], 0u) << "flange " << flange;
+        for(int f = 1; f <= 6; ++f)
+          if(f != cap) EXPECT_EQ(on_inner_face[flange][f], 0u) << "flange " << flange << ", patch " << f;
+      } else {
+        EXPECT_EQ(on_inner_face[flange][1] + on_inner_face[flange][2], 0u) << "flange " << flange;
+        for(int f = 3; f <= 6; ++f) EXPECT_GT(on_inner_face[flange][f], 0u) << "flange " << flange << ", patch " << f;
+      }
+    }
+  }
 }
 
 TEST(SurfacePartition, ChecksRefuseIncompatibleLabels)

@@ -96,6 +96,49 @@ TEST(UntangleAndSmooth, OneVertexPushedThroughItsStar)
     if(g.boundary[w]) EXPECT_EQ(g.points[w], fixed_points[w]) << "fixed vertices do not move";
 }
 
+// A free vertex inside an octahedron whose centre is 0.01 above it, and just beside it a tetrahedron
+// of its star 100,000 times smaller than the others, inverted by 1e-7: the octahedron pulls the vertex
+// up, and the regularization of the large tetrahedra hides the small one's sign (h is nearly delta
+// around 0) until epsilon is lowered to its scale: more than three lowerings by 1000 at most.
+TEST(UntangleAndSmooth, TinyInvertedTetrahedronAmongLargeOnes)
+{
+  auto untangle = [](int lowerings, std::vector<Vec3>& points) {
+    const double above = 0.01;
+    points = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1 + above}, {0, 0, -1 + above}};
+    std::vector<Tet> tetrahedra;
+    auto oriented = [&](Tet t) {
+      if(M3::mean_ratio(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0) std::swap(t[2], t[3]);
+      return t;
+    };
+    for(std::uint32_t x : {1u, 2u})
+      for(std::uint32_t y : {3u, 4u})
+        for(std::uint32_t z : {5u, 6u}) tetrahedra.push_back(oriented({0, x, y, z}));
+    const double h = 1e-5, d = 1e-7;
+    points.push_back({h, 0, -d});
+    points.push_back({0, h, -d});
+    points.push_back({-h, -h, -d});
+    // Valid with the free vertex below the small triangle's plane, inverted where it is.
+    Tet small{0, 7, 8, 9};
+    points[0] = {0, 0, -2 * d};
+    small = oriented(small);
+    points[0] = {0, 0, 0};
+    tetrahedra.push_back(small);
+    std::vector<M3::Vertex_freedom> freedom(points.size(), M3::Vertex_freedom::FIXED);
+    freedom[0] = M3::Vertex_freedom::FREE;
+    M3::Untangling_options options;
+    options.epsilon_lowerings = lowerings;
+    const M3::Untangling_report r = M3::untangle_and_smooth(points, tetrahedra, freedom, options);
+    EXPECT_EQ(r.inverted_before, 1u);
+    EXPECT_EQ(quality(points, tetrahedra).inverted, r.inverted_after);
+    return r.inverted_after;
+  };
+  std::vector<Vec3> points;
+  EXPECT_EQ(untangle(0, points), 1u) << "the regularization hides the small tetrahedron";
+  EXPECT_EQ(untangle(M3::Untangling_options().epsilon_lowerings, points), 1u);
+  EXPECT_EQ(untangle(2 * M3::Untangling_options().epsilon_lowerings, points), 0u);
+  EXPECT_LT(points[0][2], -1e-7);
+}
+
 TEST(UntangleAndSmooth, RandomlyTangledGrid)
 {
   Grid g(6);

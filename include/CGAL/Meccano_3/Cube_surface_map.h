@@ -284,7 +284,20 @@ public:
     Index t = locate(face, a, bary, hint);
     Index previous = none;
     double position = 0; // how far along [a, b] the walk is
-    for(int step = 0; step < 4096; ++step) {
+    // Where the segment meets a vertex of the triangulation (flat faces get an affine map, whose
+    // vertices then lie on the mesh's dyadic lines), no edge of t is crossed beyond `position`: the
+    // walk goes on from a triangle just beyond the vertex.
+    auto step_beyond = [&](double s) {
+      const double next = s + 1e-9;
+      if(next >= 1) return false;
+      Point x;
+      for(int i = 0; i < 3; ++i) x[i] = a[i] + next * (b[i] - a[i]);
+      t = locate(face, x, bary, t);
+      previous = none;
+      position = next;
+      return true;
+    };
+    for(std::size_t step = 0; step < triangles_.size() + 64; ++step) {
       // The segment leaves t through the edge it meets first beyond `position`.
       const auto& tri = triangles_[t];
       int exit = -1;
@@ -302,10 +315,39 @@ public:
           exit_at = s;
         }
       }
-      if(exit < 0 || exit_at >= 1) return; // b is in t
+      if(exit < 0 || exit_at >= 1) {
+        // b is in t, unless the segment runs along an edge of t (on from the vertex ahead on it) or
+        // only touches t, from a vertex or an edge of t (within rounding) into the triangle beyond
+        // (on from just beyond).
+        double next_vertex = INFINITY;
+        int at = -1;
+        const double length2 = (b[a1] - a[a1]) * (b[a1] - a[a1]) + (b[a2] - a[a2]) * (b[a2] - a[a2]);
+        for(int i = 0; i < 3; ++i) {
+          const Point& p = cube_[tri[i]];
+          if(cross2(a, b, p) != 0) continue;
+          const double s = ((p[a1] - a[a1]) * (b[a1] - a[a1]) + (p[a2] - a[a2]) * (b[a2] - a[a2])) / length2;
+          if(s > position && s < next_vertex) {
+            next_vertex = s;
+            at = i;
+          }
+        }
+        if(at >= 0 && next_vertex < 1) {
+          f(points_[tri[at]], next_vertex);
+          if(!step_beyond(next_vertex)) return;
+          continue;
+        }
+        barycentric(t, face, b, bary);
+        if(std::min({bary[0], bary[1], bary[2]}) >= -1e-9 || !step_beyond(position)) return;
+        continue;
+      }
       const Point &p = cube_[tri[exit]], &q = cube_[tri[(exit + 1) % 3]];
       const double sp = cross2(a, b, p), sq = cross2(a, b, q);
-      const double w = sp == sq ? 0. : sp / (sp - sq); // where the crossing is on pq
+      if(sp == 0 || sq == 0) { // through a vertex
+        f(points_[tri[sp == 0 ? exit : (exit + 1) % 3]], exit_at);
+        if(!step_beyond(exit_at)) return;
+        continue;
+      }
+      const double w = sp / (sp - sq); // where the crossing is on pq
       f((1. - w) * points_[tri[exit]] + w * points_[tri[(exit + 1) % 3]], exit_at);
       const Index n = neighbor_[3 * t + exit];
       if(n == none || patch_[n] != face) return; // the segment runs along the face's border

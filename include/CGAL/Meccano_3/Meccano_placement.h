@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -38,6 +39,10 @@ struct Meccano_placement
   double clearance = 0.;            ///< distance from the centre to the surface
   std::array<unsigned, 3> cubes{{1, 1, 1}}; ///< cells along each axis: {1, 1, 1} for the cube
   Vector extents{0., 0., 0.};       ///< the solid's extent along each axis
+  /// The fraction of the solid's area whose normal is within 10 degrees of an axis of the frame best
+  /// aligned with its faces (1 for a solid whose faces all lie along three directions, as most CAD
+  /// solids' do); that frame is the axes when the patches are the solid's faces.
+  double aligned_area = 0.;
 
   /// The point of the solid's space at meccano coordinates `u` in [0,1]^3.
   Vector to_solid(const Vector& u) const
@@ -158,6 +163,103 @@ std::array<double, 3> extents_along(const TriangleMesh& tm, const std::array<Vec
     }
   }
   return {high[0] - low[0], high[1] - low[1], high[2] - low[2]};
+}
+
+// The fraction of the area of the triangles (unit normals `normals`, areas `areas`) whose normal is
+// within 10 degrees of one of the axes.
+inline double aligned_area(const std::vector<Vec3>& normals, const std::vector<double>& areas, const std::array<Vec3, 3>& axes)
+{
+  const double cos10 = 0.98480775301220806;
+  double aligned = 0, total = 0;
+  for(std::size_t f = 0; f < normals.size(); ++f) {
+    total += areas[f];
+    if(std::max({std::abs(dot(normals[f], axes[0])), std::abs(dot(normals[f], axes[1])), std::abs(dot(normals[f], axes[2]))}) > cos10)
+      aligned += areas[f];
+  }
+  return total > 0 ? aligned / total : 0.;
+}
+
+// The unit normals and the areas of the triangles of `tm` (those of positive area).
+template <class TriangleMesh>
+void face_normals(const TriangleMesh& tm, std::vector<Vec3>& normals, std::vector<double>& areas)
+{
+  for(auto f : faces(tm)) {
+    std::array<Vec3, 3> p;
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm)) p[i++] = to_vec(get(CGAL::vertex_point, tm, v));
+    const Vec3 n = cross(p[1] - p[0], p[2] - p[0]);
+    const double length = norm(n);
+    if(!(length > 0)) continue;
+    normals.push_back((1. / length) * n);
+    areas.push_back(0.5 * length);
+  }
+}
+
+// The frame best aligned with the unit `normals` of triangles of `areas`, from `start` and from the
+// normals of the two largest nearly orthogonal triangles: the rotation maximizing the area-weighted
+// sum of (n . r_k)^4 (1 when every normal is along an axis), by the fixed point
+// R <- polar(sum_f a_f n_f (n_f . r_k)^3) column by column. Returns the more aligned of the two
+// (`aligned_area()` of it in `aligned`).
+inline std::array<Vec3, 3> normal_aligned_axes(const std::vector<Vec3>& normals, const std::vector<double>& areas,
+                                               const std::array<Vec3, 3>& start, double& aligned)
+{
+  std::vector<std::array<Vec3, 3>> starts{start};
+  std::vector<std::size_t> by_area(areas.size());
+  std::iota(by_area.begin(), by_area.end(), std::size_t(0));
+  std::stable_sort(by_area.begin(), by_area.end(), [&](std::size_t a, std::size_t b) { return areas[a] > areas[b]; });
+  if(!by_area.empty()) {
+    const Vec3 e0 = normals[by_area.front()];
+    for(std::size_t f : by_area)
+      if(std::abs(dot(normals[f], e0)) < 0.1) {
+        const Vec3 e1 = normals[f] - dot(normals[f], e0) * e0, u1 = (1. / norm(e1)) * e1;
+        starts.push_back({e0, u1, cross(e0, u1)});
+        break;
+      }
+  }
+  std::array<Vec3, 3> best = start;
+  aligned = -1;
+  for(std::array<Vec3, 3> r : starts) {
+    for(int iteration = 0; iteration < 30; ++iteration) {
+      Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+      for(std::size_t f = 0; f < normals.size(); ++f)
+        for(int k = 0; k < 3; ++k) {
+          const double c = dot(normals[f], r[k]), w = areas[f] * c * c * c;
+          for(int j = 0; j < 3; ++j) m(j, k) += w * normals[f][j];
+        }
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Matrix3d u = svd.matrixU();
+      if((u * svd.matrixV().transpose()).determinant() < 0) u.col(2) = -u.col(2);
+      const Eigen::Matrix3d rotation = u * svd.matrixV().transpose();
+      for(int k = 0; k < 3; ++k) r[k] = {rotation(0, k), rotation(1, k), rotation(2, k)};
+    }
+    const double a = aligned_area(normals, areas, r);
+    if(a > aligned) {
+      aligned = a;
+      best = r;
+    }
+  }
+  return best;
+}
+
+// The axes in order of decreasing extent of the surface along them, right-handed, each with its
+// largest component positive (so that the result depends on neither the solver's signs nor order).
+template <class TriangleMesh>
+std::array<Vec3, 3> by_decreasing_extent(const TriangleMesh& tm, const std::array<Vec3, 3>& axes)
+{
+  const std::array<double, 3> e = extents_along(tm, axes);
+  std::array<int, 3> rank{0, 1, 2};
+  std::stable_sort(rank.begin(), rank.end(), [&](int a, int b) { return e[a] > e[b]; });
+  std::array<Vec3, 3> sorted;
+  for(int i = 0; i < 2; ++i) {
+    Vec3 a = axes[rank[i]];
+    int largest = 0;
+    for(int k = 1; k < 3; ++k)
+      if(std::abs(a[k]) > std::abs(a[largest])) largest = k;
+    if(a[largest] < 0) a = -1. * a;
+    sorted[i] = a;
+  }
+  sorted[2] = cross(sorted[0], sorted[1]);
+  return sorted;
 }
 
 } // namespace internal

@@ -54,6 +54,7 @@ inline const char* stage_name(Meccano_stage s)
 struct Meccano_attempt
 {
   std::array<unsigned, 3> cubes{{1, 1, 1}};
+  bool by_normals = false; ///< along the solid's faces, the patches labelled by its normals
   Error_code status = Error_code::SUCCESS;
   std::string message;
   double min_quality = 0; ///< of the optimized mesh, 0 when it is not valid

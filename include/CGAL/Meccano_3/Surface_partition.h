@@ -73,6 +73,11 @@ struct Partition_options
   std::array<double, 3> face_areas{{1., 1., 1.}};
   /// Rounds of that stretching.
   int area_fitting_rounds = 12;
+  /// Whether to label each triangle by the axis its normal is nearest to instead of by the flowed
+  /// sphere (for a solid whose faces lie along the axes, as a CAD solid's do: the patches are then its
+  /// own faces, the cube's edges its sharp edges). The partition fails when those labels are not
+  /// compatible after the repairs.
+  bool label_by_normals = false;
 };
 
 /// \ingroup PkgMeccano3Ref
@@ -91,6 +96,7 @@ struct Partition_report
   std::size_t relabelled_triangles = 0; ///< moved to a neighbouring patch by the repairs
   double balance = 0;                ///< smallest over largest patch area, relative to its face's area
   std::array<double, 3> stretch{{1., 1., 1.}}; ///< of the labelling box along each axis (1 for the cube)
+  bool by_normals = false;           ///< labelled by the triangles' normals, not by the flowed sphere
   Partition_check check;
   double seconds_flow = 0, seconds_labels = 0;
 };
@@ -181,12 +187,63 @@ inline std::vector<std::uint32_t> patch_components(const Triangle_surface& s, co
   return component;
 }
 
-// Makes each patch one edge-connected piece: smaller pieces join the neighbouring patch they share
-// most edges with. Returns the number of triangles moved.
-inline std::size_t merge_islands(const Triangle_surface& s, const std::vector<double>& area, std::vector<std::uint8_t>& label)
+// Gives each triangle of label 0 the label of the nearest labelled triangle (Dijkstra over the
+// triangles' centroids, from every labelled triangle next to an unlabelled one).
+inline void grow_into_unlabelled(const Triangle_surface& s, std::vector<std::uint8_t>& label)
 {
+  const std::size_t n = s.triangles.size();
+  std::vector<Vec3> centroid(n);
+  for(std::uint32_t f = 0; f < n; ++f) {
+    const auto& t = s.triangles[f];
+    centroid[f] = (1. / 3.) * (s.points[t[0]] + s.points[t[1]] + s.points[t[2]]);
+  }
+  std::vector<double> distance(n, INFINITY);
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for(std::uint32_t f = 0; f < n; ++f)
+    if(label[f] != 0) {
+      distance[f] = 0;
+      for(int i = 0; i < 3; ++i)
+        if(label[Triangle_surface::face(s.opposite[3 * f + i])] == 0) {
+          queue.push({0., f});
+          break;
+        }
+    }
+  while(!queue.empty()) {
+    const auto [d, f] = queue.top();
+    queue.pop();
+    if(d > distance[f]) continue;
+    for(int i = 0; i < 3; ++i) {
+      const std::uint32_t g = Triangle_surface::face(s.opposite[3 * f + i]);
+      const double dg = d + norm(centroid[g] - centroid[f]);
+      if(dg < distance[g]) {
+        distance[g] = dg;
+        label[g] = label[f];
+        queue.push({dg, g});
+      }
+    }
+  }
+}
+
+// How `merge_islands()` moves the pieces of a patch that are not its largest.
+enum class Island_merge
+{
+  ALL_AT_ONCE,    // each to the neighbouring patch it shares most edges with
+  SMALLEST_FIRST, // keeping opposite patches apart, a round at a time, the smallest pieces first
+  LARGEST_FIRST   // the same, the largest pieces first
+};
+
+// Makes each patch one edge-connected piece: smaller pieces join the neighbouring patch they share
+// most edges with. Keeping opposite patches apart, the one among those whose face is adjacent to
+// every other neighbour's (joining any other would make opposite patches meet); a piece without one
+// is shared out among its neighbours, each of its triangles to the nearest (an annulus around a
+// shaft splits into the shaft's quadrants). Returns the number of triangles moved.
+inline std::size_t merge_islands(const Triangle_surface& s, const std::vector<double>& area, std::vector<std::uint8_t>& label,
+                                 Island_merge order = Island_merge::ALL_AT_ONCE)
+{
+  const bool keep_opposites_apart = order != Island_merge::ALL_AT_ONCE;
   std::size_t moved = 0;
-  for(int iteration = 0; iteration < 32; ++iteration) {
+  for(int iteration = 0; iteration < (keep_opposites_apart ? 256 : 32); ++iteration) {
     std::uint32_t count = 0;
     const std::vector<std::uint32_t> component = patch_components(s, label, count);
     std::vector<double> component_area(count, 0.);
@@ -209,18 +266,70 @@ inline std::size_t merge_islands(const Triangle_surface& s, const std::vector<do
       const std::uint32_t f = Triangle_surface::face(h), g = Triangle_surface::face(s.opposite[h]);
       if(label[f] != label[g]) ++contacts[component[f]][label[g]];
     }
-    std::vector<std::uint8_t> target(count, 0);
+    std::vector<std::uint8_t> target(count, 0), most(count, 0); // target 0: stays; 7: shared out
     for(std::uint32_t c = 0; c < count; ++c) {
       if(largest[component_label[c]] == c) continue;
-      target[c] = static_cast<std::uint8_t>(std::max_element(contacts[c].begin() + 1, contacts[c].end()) - contacts[c].begin());
+      target[c] = most[c] =
+        static_cast<std::uint8_t>(std::max_element(contacts[c].begin() + 1, contacts[c].end()) - contacts[c].begin());
+      if(!keep_opposites_apart) continue;
+      std::uint32_t best = 0;
+      for(std::uint8_t l = 1; l <= 6; ++l) {
+        bool apart = contacts[c][l] > best;
+        for(std::uint8_t m = 1; m <= 6 && apart; ++m) apart = contacts[c][m] == 0 || m == l || faces_adjacent(l, m);
+        if(apart) {
+          best = contacts[c][l];
+          target[c] = l;
+        }
+      }
+      if(best == 0) target[c] = 7;
     }
-    bool changed = false;
+    if(keep_opposites_apart) {
+      // The targets hold for pieces whose neighbours stay: none next to another moved in the same round.
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> touching;
+      for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
+        const std::uint32_t c = component[Triangle_surface::face(h)], d = component[Triangle_surface::face(s.opposite[h])];
+        if(c != d) touching.emplace_back(c, d);
+      }
+      std::sort(touching.begin(), touching.end());
+      touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+      std::vector<std::uint32_t> by_area;
+      for(std::uint32_t c = 0; c < count; ++c)
+        if(target[c] != 0) by_area.push_back(c);
+      std::stable_sort(by_area.begin(), by_area.end(),
+                       [&](std::uint32_t a, std::uint32_t b) {
+                         return order == Island_merge::SMALLEST_FIRST ? component_area[a] < component_area[b]
+                                                                      : component_area[a] > component_area[b];
+                       });
+      std::vector<char> blocked(count, 0);
+      for(std::uint32_t c : by_area) {
+        if(blocked[c]) {
+          target[c] = 0;
+          continue;
+        }
+        auto n = std::lower_bound(touching.begin(), touching.end(), std::make_pair(c, std::uint32_t(0)));
+        for(; n != touching.end() && n->first == c; ++n) blocked[n->second] = 1;
+      }
+    }
+    bool changed = false, shared = false;
     for(std::uint32_t f = 0; f < s.triangles.size(); ++f)
       if(target[component[f]] != 0) {
-        label[f] = target[component[f]];
+        label[f] = target[component[f]] == 7 ? 0 : target[component[f]];
+        shared = shared || label[f] == 0;
         ++moved;
         changed = true;
       }
+    if(shared) {
+      grow_into_unlabelled(s, label);
+      // A piece whose sharing made opposite patches meet (its neighbours grew into it from both sides)
+      // joins its most common neighbour whole after all.
+      std::vector<char> opposite_met(count, 0);
+      for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
+        const std::uint32_t f = Triangle_surface::face(h), g = Triangle_surface::face(s.opposite[h]);
+        if(target[component[f]] == 7 && label[f] != label[g] && !faces_adjacent(label[f], label[g])) opposite_met[component[f]] = 1;
+      }
+      for(std::uint32_t f = 0; f < s.triangles.size(); ++f)
+        if(opposite_met[component[f]]) label[f] = most[component[f]];
+    }
     if(!changed) return moved;
   }
   return moved;
@@ -545,41 +654,8 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
     ++report.subdivisions;
   }
 
-  const auto t0 = Clock::now();
-  const Conformal_flow flow = conformal_flow_to_sphere(s, options.max_flow_steps, options.flow_time_step);
-  report.flow_steps = flow.steps;
-  report.star_shaped = flow.star_shaped;
-  report.roundness = flow.roundness;
-  const auto t1 = Clock::now();
-  report.seconds_flow = std::chrono::duration<double>(t1 - t0).count();
-
-  std::vector<Vec3> direction(s.triangles.size());
   std::vector<double> area(s.triangles.size());
-  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
-    const auto& t = s.triangles[f];
-    direction[f] = flow.positions[t[0]] + flow.positions[t[1]] + flow.positions[t[2]];
-    area[f] = s.area(f);
-  }
-
-  // Rotations of the cube: the given axes, then turned about directions spread over the sphere.
-  std::vector<std::array<Vec3, 3>> rotations{options.axes};
-  const double golden = 3.14159265358979323846 * (3. - std::sqrt(5.));
-  for(int i = 1; i < options.rotation_candidates; ++i) {
-    const double z = 1. - 2. * (i + 0.5) / options.rotation_candidates, r = std::sqrt(1. - z * z);
-    const Vec3 k{r * std::cos(golden * i), r * std::sin(golden * i), z};
-    const double angle = (15. + 30. * (i % 3)) * 3.14159265358979323846 / 180.;
-    std::array<Vec3, 3> axes;
-    for(int a = 0; a < 3; ++a) { // Rodrigues' rotation of each axis about k
-      const Vec3& v = options.axes[a];
-      axes[a] = std::cos(angle) * v + std::sin(angle) * cross(k, v) + ((1 - std::cos(angle)) * dot(k, v)) * k;
-    }
-    rotations.push_back(axes);
-  }
-  auto labels_for = [&](const std::array<Vec3, 3>& axes) {
-    std::vector<std::uint8_t> label(s.triangles.size());
-    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = label_of_direction(axes, direction[f], report.stretch);
-    return label;
-  };
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) area[f] = s.area(f);
   auto patch_areas = [&](const std::vector<std::uint8_t>& label) {
     std::array<double, 6> a{};
     for(std::uint32_t f = 0; f < label.size(); ++f) a[label[f] - 1] += area[f];
@@ -590,54 +666,102 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
     for(int i = 0; i < 6; ++i) a[i] /= options.face_areas[face_axis(i + 1)];
     return *std::min_element(a.begin(), a.end()) / *std::max_element(a.begin(), a.end());
   };
-  // A box: the labelling box stretched along the axes whose faces are too small on the surface.
-  const auto& target = options.face_areas;
-  if(target[0] != target[1] || target[1] != target[2])
-    for(int round = 0; round < options.area_fitting_rounds; ++round) {
-      const std::array<double, 6> a = patch_areas(labels_for(options.axes));
-      const double total = std::accumulate(a.begin(), a.end(), 0.), target_total = target[0] + target[1] + target[2];
-      for(int k = 0; k < 3; ++k) {
-        const double share = (a[2 * k] + a[2 * k + 1]) / total, wanted = target[k] / target_total;
-        // A face too small on the surface gets a wider cone of directions: its half-extent shrinks.
-        report.stretch[k] *= std::clamp(std::sqrt(std::max(share, 1e-6) / wanted), 0.5, 2.);
-      }
-      const double mean = std::cbrt(report.stretch[0] * report.stretch[1] * report.stretch[2]);
-      for(double& x : report.stretch) x /= mean;
-    }
-
-  std::vector<std::pair<double, int>> order;
-  for(int i = 0; i < int(rotations.size()); ++i) order.emplace_back(-balance_of(labels_for(rotations[i])), i);
-  std::stable_sort(order.begin(), order.end());
-
   std::vector<std::uint8_t> label;
-  for(const auto& candidate : order) {
-    ++report.rotations_tried;
-    label = labels_for(rotations[candidate.second]);
-    std::size_t moved = smooth_labels(s, label, 2);
-    moved += merge_islands(s, area, label);
+  // Whether the labels `label` make a compatible partition after the repairs. The flowed sphere's
+  // borders zigzag: straighter ones are kept when the partition stays compatible (the borders of
+  // the normals' labels are the solid's own edges).
+  auto repaired_and_compatible = [&](Island_merge order) {
+    report.relabelled_triangles = smooth_labels(s, label, 2);
+    report.relabelled_triangles += merge_islands(s, area, label, order);
     report.check = check_partition(s, label, &out);
-    if(report.check.compatible) {
-      // Straighter borders, kept only if the partition stays compatible.
-      std::vector<std::uint8_t> straight = label;
-      const std::size_t straightened = straighten_borders(s, straight, out.borders);
-      Surface_partition attempt;
-      const Partition_check check = check_partition(s, straight, &attempt);
-      if(check.compatible) {
-        label.swap(straight);
-        out.borders = attempt.borders;
-        out.corners = attempt.corners;
-        report.check = check;
-        moved += straightened;
-      }
-      report.relabelled_triangles = moved;
-      break;
+    if(!report.check.compatible || order != Island_merge::ALL_AT_ONCE) return report.check.compatible;
+    std::vector<std::uint8_t> straight = label;
+    const std::size_t straightened = straighten_borders(s, straight, out.borders);
+    Surface_partition attempt;
+    const Partition_check check = check_partition(s, straight, &attempt);
+    if(check.compatible) {
+      label.swap(straight);
+      out.borders = attempt.borders;
+      out.corners = attempt.corners;
+      report.check = check;
+      report.relabelled_triangles += straightened;
     }
+    return true;
+  };
+  if(options.label_by_normals) {
+    // Which pieces move first changes which patches meet: both orders are tried.
+    report.by_normals = true;
+    for(Island_merge order : {Island_merge::SMALLEST_FIRST, Island_merge::LARGEST_FIRST}) {
+      label.resize(s.triangles.size());
+      for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = label_of_direction(options.axes, s.normal(f));
+      if(repaired_and_compatible(order)) break;
+    }
+  } else {
+    const auto t0 = Clock::now();
+    const Conformal_flow flow = conformal_flow_to_sphere(s, options.max_flow_steps, options.flow_time_step);
+    report.flow_steps = flow.steps;
+    report.star_shaped = flow.star_shaped;
+    report.roundness = flow.roundness;
+    const auto t1 = Clock::now();
+    report.seconds_flow = std::chrono::duration<double>(t1 - t0).count();
+
+    std::vector<Vec3> direction(s.triangles.size());
+    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+      const auto& t = s.triangles[f];
+      direction[f] = flow.positions[t[0]] + flow.positions[t[1]] + flow.positions[t[2]];
+    }
+
+    // Rotations of the cube: the given axes, then turned about directions spread over the sphere.
+    std::vector<std::array<Vec3, 3>> rotations{options.axes};
+    const double golden = 3.14159265358979323846 * (3. - std::sqrt(5.));
+    for(int i = 1; i < options.rotation_candidates; ++i) {
+      const double z = 1. - 2. * (i + 0.5) / options.rotation_candidates, r = std::sqrt(1. - z * z);
+      const Vec3 k{r * std::cos(golden * i), r * std::sin(golden * i), z};
+      const double angle = (15. + 30. * (i % 3)) * 3.14159265358979323846 / 180.;
+      std::array<Vec3, 3> axes;
+      for(int a = 0; a < 3; ++a) { // Rodrigues' rotation of each axis about k
+        const Vec3& v = options.axes[a];
+        axes[a] = std::cos(angle) * v + std::sin(angle) * cross(k, v) + ((1 - std::cos(angle)) * dot(k, v)) * k;
+      }
+      rotations.push_back(axes);
+    }
+    auto labels_for = [&](const std::array<Vec3, 3>& axes) {
+      std::vector<std::uint8_t> label(s.triangles.size());
+      for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = label_of_direction(axes, direction[f], report.stretch);
+      return label;
+    };
+    // A box: the labelling box stretched along the axes whose faces are too small on the surface.
+    const auto& target = options.face_areas;
+    if(target[0] != target[1] || target[1] != target[2])
+      for(int round = 0; round < options.area_fitting_rounds; ++round) {
+        const std::array<double, 6> a = patch_areas(labels_for(options.axes));
+        const double total = std::accumulate(a.begin(), a.end(), 0.), target_total = target[0] + target[1] + target[2];
+        for(int k = 0; k < 3; ++k) {
+          const double share = (a[2 * k] + a[2 * k + 1]) / total, wanted = target[k] / target_total;
+          // A face too small on the surface gets a wider cone of directions: its half-extent shrinks.
+          report.stretch[k] *= std::clamp(std::sqrt(std::max(share, 1e-6) / wanted), 0.5, 2.);
+        }
+        const double mean = std::cbrt(report.stretch[0] * report.stretch[1] * report.stretch[2]);
+        for(double& x : report.stretch) x /= mean;
+      }
+
+    std::vector<std::pair<double, int>> order;
+    for(int i = 0; i < int(rotations.size()); ++i) order.emplace_back(-balance_of(labels_for(rotations[i])), i);
+    std::stable_sort(order.begin(), order.end());
+
+    for(const auto& candidate : order) {
+      ++report.rotations_tried;
+      label = labels_for(rotations[candidate.second]);
+      if(repaired_and_compatible(Island_merge::ALL_AT_ONCE)) break;
+    }
+    report.seconds_labels = std::chrono::duration<double>(Clock::now() - t1).count();
   }
-  report.seconds_labels = std::chrono::duration<double>(Clock::now() - t1).count();
   if(!report.check.compatible) {
     report.status = Error_code::PARTITION_FAILED;
-    report.message = "no compatible partition after " + std::to_string(report.rotations_tried) +
-                     " rotations of the cube; the last one failed because " + report.check.problem;
+    report.message = report.by_normals ? "the labels of the triangles' normals are not compatible with the cube after the "
+                                         "repairs: " + report.check.problem
+                                       : "no compatible partition after " + std::to_string(report.rotations_tried) +
+                                           " rotations of the cube; the last one failed because " + report.check.problem;
     return report;
   }
 

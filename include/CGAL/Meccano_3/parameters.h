@@ -83,10 +83,13 @@ constexpr int max_level = 150;
 constexpr std::size_t max_tetrahedra = 50000000;
 constexpr int max_sweeps = 100;
 constexpr int sliding_sweeps = 5;
-constexpr int repair_rounds = 1;
+constexpr int repair_rounds = 3;
 /// A solid whose longest extent along the meccano's axes is at least this many times its shortest
 /// gets a box meccano (`meccano_cubes_for()`).
 constexpr double box_elongation = 3.;
+/// A solid with at least this fraction of its area within 10 degrees of three orthogonal directions
+/// (most CAD solids) has each meccano tried first along them, its patches labelled by its normals.
+constexpr double face_alignment = 0.5;
 /// How many meccanos `meccano_mesh_3()` may try (`meccano_candidates()`).
 constexpr int meccano_attempts = 6;
 /// A valid mesh whose minimum mean ratio is below this is made again on the next meccano.

@@ -57,6 +57,12 @@ struct Untangling_options
   /// epsilon of the modified determinant, relative to the mean |sigma| of the vertex's star
   /// (delta = sqrt(epsilon (epsilon - sigma_min)) when sigma_min < epsilon).
   double relative_epsilon = 1e-2;
+  /// Where a vertex's star still holds an inverted tetrahedron far smaller than the others (its
+  /// |sigma| below a tenth of epsilon: the regularization hides its sign), epsilon is lowered to its
+  /// scale, by a factor of 1000 at most each time, up to this many times per visit, as the global
+  /// untangler lowers it (Garanzha et al.). The meccano mesher doubles it when the sweeps stall on
+  /// tangles: the smaller tetrahedra are reached then, and only then.
+  int epsilon_lowerings = 3;
   /// Stop once `patience` sweeps in a row removed no inverted tetrahedron and raised the minimum and
   /// the mean quality by less than `stop_improvement` (after the full sweeps).
   double stop_improvement = 1e-3;
@@ -441,10 +447,10 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
       sigma_min = std::min(sigma_min, sg);
       sigma_abs += std::abs(sg);
     }
-    const double eps = options.relative_epsilon * sigma_abs / double(e - b);
+    double eps = options.relative_epsilon * sigma_abs / double(e - b);
     // A step below a thousandth of the star's size (edge length ~ cbrt of the mean |sigma|) converges.
     const double converged_step_square = 1e-6 * std::cbrt(std::pow(sigma_abs / double(e - b), 2.));
-    const double delta = sigma_min < eps ? std::sqrt(eps * (eps - sigma_min)) : 0.;
+    double delta = sigma_min < eps ? std::sqrt(eps * (eps - sigma_min)) : 0.;
     auto objective = [&](const Vec3& x, Vec3* g, double (*H)[3]) {
       if(g) {
         *g = {0., 0., 0.};
@@ -518,6 +524,17 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
       refused = points[v];
       points[v] = start;
       descend(true);
+    }
+    // A tetrahedron far smaller than its neighbours, still inverted: the objective with this epsilon
+    // hardly sees its sign (h is nearly delta around 0). Lower epsilon to its scale, as the global
+    // untangler does (Garanzha et al.), and descend again.
+    for(int lowering = 0; lowering < options.epsilon_lowerings; ++lowering) {
+      double s_min = INFINITY;
+      for(std::size_t k = b; k < e; ++k) s_min = std::min(s_min, terms.sigma(k - b, points[v]));
+      if(s_min > 0 || !(-s_min < 0.1 * eps)) break;
+      eps = std::max(-s_min, 1e-3 * eps);
+      delta = std::sqrt(eps * (eps - s_min));
+      descend(slides); // a sliding vertex's steps each checked on the surface
     }
     // Only where the star is valid (delta = 0: an inverted tetrahedron makes the objective
     // infinite), so that over-relaxation never works against the untangling.

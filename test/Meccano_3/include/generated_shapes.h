@@ -76,6 +76,23 @@ inline Soup transformed(Soup s, const std::function<Point(const Point&)>& map)
   return s;
 }
 
+// The rotation of v by `angle` about the unit axis k (Rodrigues).
+inline std::array<double, 3> rotated(const std::array<double, 3>& v, const std::array<double, 3>& k, double angle)
+{
+  const double c = std::cos(angle), s = std::sin(angle), d = (1 - c) * (k[0] * v[0] + k[1] * v[1] + k[2] * v[2]);
+  const std::array<double, 3> kv{k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2], k[0] * v[1] - k[1] * v[0]};
+  return {c * v[0] + s * kv[0] + d * k[0], c * v[1] + s * kv[1] + d * k[1], c * v[2] + s * kv[2] + d * k[2]};
+}
+
+// `s` turned by `angle` about the unit axis k through the origin.
+inline Soup turned(const Soup& s, const std::array<double, 3>& k, double angle)
+{
+  return transformed(s, [&](const Point& p) {
+    const std::array<double, 3> q = rotated({p.x(), p.y(), p.z()}, k, angle);
+    return Point(q[0], q[1], q[2]);
+  });
+}
+
 inline Soup ellipsoid(int levels, double a, double b, double c)
 {
   return transformed(icosphere(levels), [=](const Point& p) { return Point(a * p.x(), b * p.y(), c * p.z()); });
@@ -148,6 +165,14 @@ inline Soup box(std::size_t n, bool open_top = false)
         }
     }
   return s;
+}
+
+// The box [lo, hi]: `box(4)` moved there.
+inline Soup box_between(const Point& lo, const Point& hi)
+{
+  return transformed(box(4), [=](const Point& p) {
+    return Point(lo.x() + p.x() * (hi.x() - lo.x()), lo.y() + p.y() * (hi.y() - lo.y()), lo.z() + p.z() * (hi.z() - lo.z()));
+  });
 }
 
 // A tube around a planar centre line (in the xy-plane) with rounded ends: elliptical cross-sections of

@@ -96,6 +96,15 @@ inline Soup blob_on_pedestal()
   return soup_of(united(blob, pedestal));
 }
 
+// A square spool: a shaft of 3 x 0.6 x 0.6 along x between two flanges of 0.3 x 2 x 2 (sharp
+// concave edges all around the shaft at both ends).
+inline Soup square_spool()
+{
+  return soup_of(united(united(surface_of(box_between(Point(-1.5, -0.3, -0.3), Point(1.5, 0.3, 0.3))),
+                               surface_of(box_between(Point(-1.5, -1, -1), Point(-1.2, 1, 1)))),
+                        surface_of(box_between(Point(1.2, -1, -1), Point(1.5, 1, 1)))));
+}
+
 struct Stress_shape
 {
   std::string name;

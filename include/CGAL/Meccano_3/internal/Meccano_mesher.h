@@ -80,6 +80,7 @@ struct Meccano_settings
   boost::optional<std::array<std::array<double, 3>, 3>> axes;
   boost::optional<std::array<unsigned, 3>> cubes; // the box meccano's cells; automatic when not given
   double box_elongation = defaults::box_elongation;
+  double face_alignment = defaults::face_alignment;
   int meccano_attempts = defaults::meccano_attempts;
   double retry_quality = defaults::retry_quality;
   double retry_work = defaults::retry_work;
@@ -128,25 +129,44 @@ public:
 
   // Meshes the accepted `surface`; fills the volume (on success) and the map. The meccanos of
   // `meccano_candidates()` are tried in turn (only the given one if `settings.cubes` is set) until
-  // one gives a valid mesh of minimum quality `settings.retry_quality`; the best one is kept.
+  // one gives a valid mesh of minimum quality `settings.retry_quality`; the best one is kept. A solid
+  // whose faces lie along three directions (`settings.face_alignment`) has each meccano tried first
+  // along those directions with the patches labelled by its normals.
   Error_code run(const Surface& surface, Meccano_result& result, Cube_surface_map<K>& map, Meccano_volume& volume)
   {
     result_ = &result;
     if(!place(surface)) return result.status;
-    const std::vector<std::array<unsigned, 3>> candidates =
-      settings_.cubes ? std::vector<std::array<unsigned, 3>>{*settings_.cubes}
-                      : meccano_candidates(result.placement.extents, settings_.box_elongation, settings_.meccano_attempts);
     const Meccano_result placed = result;
+    const Meccano_placement along_faces = placement_along_faces(surface, placed.placement);
+    auto boxes = [&](const Meccano_placement& p) {
+      return settings_.cubes ? std::vector<std::array<unsigned, 3>>{*settings_.cubes}
+                             : meccano_candidates(p.extents, settings_.box_elongation, settings_.meccano_attempts);
+    };
+    const std::vector<std::array<unsigned, 3>> by_flow = boxes(placed.placement),
+                                                by_normals = along_faces.aligned_area >= settings_.face_alignment
+                                                               ? boxes(along_faces)
+                                                               : std::vector<std::array<unsigned, 3>>{};
+    std::vector<std::pair<std::array<unsigned, 3>, bool>> candidates; // the cells, and whether by normals
+    for(std::size_t i = 0; i < std::max(by_flow.size(), by_normals.size()); ++i) {
+      if(i < by_normals.size()) candidates.emplace_back(by_normals[i], true);
+      if(i < by_flow.size()) candidates.emplace_back(by_flow[i], false);
+    }
     std::vector<Meccano_attempt> attempts;
     bool kept = false;
-    // The optimizer's vertex visits of the first meccano optimized, and of those after it: the retries
-    // share a budget of `retry_work` times the first one's, so that they cost a bounded multiple of one
-    // run (the same for any number of threads); a retry that runs out of it ends as a failure.
-    double first_work = 0, retry_work = 0;
-    visit_budget_ = std::numeric_limits<double>::infinity();
-    for(const auto& cubes : candidates) {
+    std::size_t reported = 0; // the attempt kept
+    // The optimizer's vertex visits of the first meccano optimized for each partition (by the flowed
+    // sphere, by the normals): each retry of a partition may take `retry_work` times its first one's,
+    // so that the retries cost a bounded multiple of one run (the same for any number of threads). A
+    // budget of its own, not one shared, so that a retry that spends it all on repairs leaves the next
+    // box its chance; a retry that runs out of it ends as a failure.
+    std::array<double, 2> first_work{0., 0.};
+    for(const auto& [cubes, normals] : candidates) {
+      visit_budget_ = first_work[normals] == 0 ? std::numeric_limits<double>::infinity()
+                                               : settings_.retry_work * first_work[normals];
       Meccano_result attempt = placed;
       Meccano_placement& p = attempt.placement;
+      if(normals) p = along_faces;
+      p.aligned_area = along_faces.aligned_area;
       p.cubes = cubes;
       // A box is placed across half of the solid's extents (its inner vertices are relocated anyway).
       if(!settings_.size && cubes != std::array<unsigned, 3>{{1, 1, 1}})
@@ -156,7 +176,7 @@ public:
       result_ = &attempt;
       attempt_visits_ = 0;
       const auto start = Clock::now();
-      if(partition_and_map(surface, attempt_map) && going_on() && refine(surface, attempt_map, attempt_volume) &&
+      if(partition_and_map(surface, normals, attempt_map) && going_on() && refine(surface, attempt_map, attempt_volume) &&
          going_on()) {
         map_boundary(attempt_map, attempt_volume);
         relocate(attempt_volume);
@@ -175,25 +195,34 @@ public:
       const double quality = valid ? attempt.sliding.min_quality_after : 0.;
       const bool retry = attempt.status == Error_code::PARTITION_FAILED || attempt.status == Error_code::FACE_MAP_FAILED ||
                          attempt.status == Error_code::INVERTED_TETRAHEDRA || (valid && quality < settings_.retry_quality);
-      attempts.push_back({cubes, attempt.status, attempt.message, quality,
+      attempts.push_back({cubes, normals, attempt.status, attempt.message, quality,
                           std::chrono::duration<double>(Clock::now() - start).count()});
-      // The first attempt, or a valid mesh better than the one kept.
-      if(!kept || (valid && (result.status != Error_code::SUCCESS || quality > result.sliding.min_quality_after))) {
+      // The first attempt, a valid mesh better than the one kept, or while none is valid, the failure
+      // that went furthest (a later stage, or fewer tetrahedra left inverted): its figures are the
+      // report's.
+      const auto further = [&] {
+        if(result.status == Error_code::SUCCESS || !retry) return false;
+        if(attempt.status != result.status) return attempt.status > result.status;
+        return attempt.status == Error_code::INVERTED_TETRAHEDRA &&
+               attempt.inverted_after_optimization < result.inverted_after_optimization;
+      };
+      if(!kept || (valid && (result.status != Error_code::SUCCESS || quality > result.sliding.min_quality_after)) ||
+         (!valid && further())) {
         result = std::move(attempt);
+        reported = attempts.size() - 1;
         map = std::move(attempt_map);
         volume = std::move(attempt_volume);
         kept = true;
       }
-      (first_work == 0 ? first_work : retry_work) += attempt_visits_;
-      if(first_work > 0) visit_budget_ = settings_.retry_work * first_work - retry_work;
-      if(!retry || !(visit_budget_ > 0)) break;
+      if(first_work[normals] == 0) first_work[normals] = attempt_visits_;
+      if(!retry) break;
     }
     result.attempts = std::move(attempts);
     result_ = &result;
     if(stopped_) fail(Error_code::INTERRUPTED, "stopped at the caller's request");
     if(result.status != Error_code::SUCCESS && result.attempts.size() > 1)
-      result.message += " (" + std::to_string(result.attempts.size()) + " meccanos tried, this is the first; " +
-                        others_tried(result.attempts) + ")";
+      result.message += " (" + std::to_string(result.attempts.size()) + " meccanos tried: " +
+                        meccanos_tried(result.attempts, reported) + ")";
     return result.status;
   }
 
@@ -243,14 +272,16 @@ private:
     return u;
   }
 
-  // "then 2 x 1 x 1 cubes: inverted_tetrahedra; ...": how the meccanos after the first ended.
-  static std::string others_tried(const std::vector<Meccano_attempt>& attempts)
+  // "1 x 1 x 1 cubes: partition_failed; 2 x 1 x 1 cubes on the solid's faces: inverted_tetrahedra, this
+  // one; ...": how each meccano ended, and which one the message is about.
+  static std::string meccanos_tried(const std::vector<Meccano_attempt>& attempts, std::size_t reported)
   {
-    std::string text = "then";
-    for(std::size_t k = 1; k < attempts.size(); ++k) {
+    std::string text;
+    for(std::size_t k = 0; k < attempts.size(); ++k) {
       const auto& n = attempts[k].cubes;
-      text += (k > 1 ? "; " : " ") + std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) +
-              " cubes: " + error_name(attempts[k].status);
+      text += (k > 0 ? "; " : "") + std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) +
+              " cubes" + (attempts[k].by_normals ? " on the solid's faces: " : ": ") + error_name(attempts[k].status) +
+              (k == reported ? ", this one" : "");
     }
     return text;
   }
@@ -274,7 +305,24 @@ private:
     return true;
   }
 
-  bool partition_and_map(const Surface& surface, Cube_surface_map<K>& map)
+  // The placement along the frame best aligned with the solid's faces (along the given axes when
+  // there are some, or along the coordinate axes without `principal_axes`), and how well aligned.
+  Meccano_placement placement_along_faces(const Surface& surface, const Meccano_placement& placed) const
+  {
+    Meccano_placement p = placed;
+    std::vector<Vec3> normals;
+    std::vector<double> areas;
+    face_normals(surface, normals, areas);
+    if(settings_.principal_axes && !settings_.axes) {
+      p.axes = by_decreasing_extent(surface, normal_aligned_axes(normals, areas, placed.axes, p.aligned_area));
+      p.extents = extents_along(surface, p.axes);
+    } else {
+      p.aligned_area = aligned_area(normals, areas, p.axes);
+    }
+    return p;
+  }
+
+  bool partition_and_map(const Surface& surface, bool by_normals, Cube_surface_map<K>& map)
   {
     Meccano_result& r = *result_;
     std::vector<Vec3> points;
@@ -285,6 +333,7 @@ private:
       Partition_options options;
       options.axes = r.placement.axes;
       for(int a = 0; a < 3; ++a) options.face_areas[a] = r.placement.face_cells(a);
+      options.label_by_normals = by_normals;
       r.partition = partition_surface(points, triangles, partition, options);
     });
     done(Meccano_stage::PARTITION);
@@ -400,22 +449,33 @@ private:
       // One Newton step per visit there: the neighbours move again in the next sweep anyway (on the
       // armadillo, six sweeps of one step cost what four of four do, for a higher mean). The inner
       // vertices follow the boundary faster over-relaxed: five sweeps so reach what six did without.
-      options.full_sweeps = settings_.sliding_sweeps;
-      options.newton_steps = 1;
-      options.over_relaxation = settings_.sliding_over_relaxation;
-      if(settings_.boundary_sliding) r.sliding = run(options);
+      Untangling_options full = options;
+      full.full_sweeps = settings_.sliding_sweeps;
+      full.newton_steps = 1;
+      full.over_relaxation = settings_.sliding_over_relaxation;
+      if(settings_.boundary_sliding) r.sliding = run(full);
       options.full_sweeps = 0;
-      options.newton_steps = Untangling_options().newton_steps;
-      options.over_relaxation = 1.;
       options.power = settings_.quality_power;
       // Runs with the high power untangle what is left as long as they make progress. When they make
-      // none, the inner vertices around the tangles move all at once (the global untangler); a
-      // bisection of the inverted tetrahedra only when that fails too, since it also moves the boundary.
-      bool global_tried = false;
+      // none, epsilon is lowered further where a tiny tetrahedron is left inverted; then the inner vertices
+      // around the tangles move all at once (the global untangler); a bisection of the inverted
+      // tetrahedra only when that fails too, since it also moves the boundary.
+      bool global_tried = false, spread_due = false;
       while(r.sliding.inverted_after > 0 && visit_budget_ > 0 && going_on()) {
         const std::size_t before = r.sliding.inverted_after;
         accumulate(r.sliding, run(options));
         if(r.sliding.inverted_after < before) continue;
+        if(options.epsilon_lowerings == Untangling_options().epsilon_lowerings) {
+          options.epsilon_lowerings *= 2;
+          continue;
+        }
+        // After a repair, its new vertices still where the bisection put them: the sliding's full
+        // sweeps spread them as they did the first mesh's.
+        if(spread_due) {
+          spread_due = false;
+          accumulate(r.sliding, run(full));
+          continue;
+        }
         if(!global_tried) {
           global_tried = true;
           if(untangle_globally_once(volume)) continue;
@@ -426,6 +486,7 @@ private:
         sliding.reset();
         freedom = fixed_boundary(volume);
         global_tried = false;
+        spread_due = settings_.boundary_sliding;
       }
       accumulate(r.sliding, run(options));
     });
