@@ -34,11 +34,26 @@ add_library(Meccano_3 INTERFACE)
 add_library(CGAL::Meccano_3 ALIAS Meccano_3)
 target_include_directories(Meccano_3 INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_compile_features(Meccano_3 INTERFACE cxx_std_17)
 target_link_libraries(Meccano_3 INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+set(MECCANO_WITH_TBB FALSE)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(Meccano_3 INTERFACE CGAL::TBB_support)
+  set(MECCANO_WITH_TBB TRUE)
 endif()
+
+# `cmake --install build --prefix P`: the headers, the command-line program, and the CMake package
+# (`find_package(Meccano_3)` with P in CMAKE_PREFIX_PATH gives CGAL::Meccano_3).
 install(DIRECTORY include/ DESTINATION include)
+install(TARGETS Meccano_3 EXPORT Meccano_3Targets)
+install(EXPORT Meccano_3Targets NAMESPACE CGAL:: DESTINATION lib/cmake/Meccano_3)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/Meccano_3Config.cmake.in "${CMAKE_BINARY_DIR}/Meccano_3Config.cmake"
+                              INSTALL_DESTINATION lib/cmake/Meccano_3)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/Meccano_3ConfigVersion.cmake" COMPATIBILITY SameMinorVersion
+                                 ARCH_INDEPENDENT)
+install(FILES "${CMAKE_BINARY_DIR}/Meccano_3Config.cmake" "${CMAKE_BINARY_DIR}/Meccano_3ConfigVersion.cmake"
+        DESTINATION lib/cmake/Meccano_3)
 
 # CGAL's real data set (Debian package libcgal-demo), extracted into the build tree, never committed.
 set(MECCANO_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
@@ -80,5 +95,6 @@ endif()
 
 enable_testing()
 add_subdirectory(examples/Meccano_3)
+add_subdirectory(python)
 add_subdirectory(test/Meccano_3)
 add_subdirectory(benchmark/Meccano_3)

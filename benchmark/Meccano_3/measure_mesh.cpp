@@ -6,11 +6,10 @@
 // from TetGen's .node/.ele pair (give the .ele), and with --surface the two-sided Hausdorff distance of
 // its boundary to that surface. The same measures serve every mesher we compare.
 
-#include "tetgen_files.h"
-
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Meccano_3/IO/medit.h>
 #include <CGAL/Meccano_3/IO/report_json.h>
+#include <CGAL/Meccano_3/IO/tetgen.h>
 #include <CGAL/Meccano_3/mesh_quality.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -33,7 +32,7 @@ int main(int argc, char** argv)
   M3::Tetrahedron_soup<K::Point_3> soup;
   bool read = false;
   if(file.size() > 4 && file.substr(file.size() - 4) == ".ele") {
-    read = meccano_benchmark::read_tetgen(file.substr(0, file.size() - 4), soup);
+    read = CGAL::Meccano_3::IO::read_tetgen(file.substr(0, file.size() - 4), soup);
   } else {
     std::ifstream in(file);
     read = in && M3::IO::read_medit(in, soup);

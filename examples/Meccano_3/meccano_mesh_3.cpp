@@ -2,19 +2,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // meccano_mesh_3: the command-line front end of the package.
-//   meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]
-//                  [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]
+//   meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--msh OUT.msh] [--tetgen PREFIX]
+//                  [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv] [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]
 //                  [--patches OUT.ply] [--flattened OUT.off] [--cubes N0,N1,N2] [--threads N] [--quiet] [--check]
 // Exit status: 0 success, 2 usage error, 3 unreadable input, 4 input refused, 5 meshing failed (or an
 // output could not be written), 128 + the signal when SIGINT, SIGTERM or SIGHUP stopped it.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Meccano_3/IO/Output_files.h>
+#include <CGAL/Meccano_3/IO/csv.h>
+#include <CGAL/Meccano_3/IO/gmsh.h>
 #include <CGAL/Meccano_3/IO/medit.h>
 #include <CGAL/Meccano_3/IO/partition_files.h>
 #include <CGAL/Meccano_3/IO/report_json.h>
+#include <CGAL/Meccano_3/IO/tetgen.h>
 #include <CGAL/Meccano_3/IO/vtu.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
+#include <CGAL/Meccano_3/surface_locations.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/meccano_mesh_3.h>
 
@@ -51,7 +55,8 @@ namespace M3 = CGAL::Meccano_3;
 
 struct Options
 {
-  std::string input, mesh_file, vtu_file, parametrization_file, stats_file, patches_file, flattened_file;
+  std::string input, mesh_file, vtu_file, msh_file, tetgen_prefix, parametrization_file, correspondence_file,
+    stats_file, patches_file, flattened_file;
   std::optional<double> tolerance, relative_tolerance, max_memory_gib, max_work;
   std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds;
   std::optional<std::array<int, 3>> cubes;
@@ -69,15 +74,21 @@ std::string number_text(double x)
 
 // The options' defaults are the library's.
 const std::string usage = std::string() +
-  "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--parametrization OUT_CUBE.mesh]\n"
-  "                      [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
+  "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--msh OUT.msh] [--tetgen PREFIX]\n"
+  "                      [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv] [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
   "                      [--repair-rounds R] [--max-work W] [--no-sliding] [--cubes N0,N1,N2]\n"
   "                      [--max-memory GIB] [--threads N] [--quiet] [--check]\n"
   "  INPUT                  closed genus-zero surface (OFF, OBJ, STL, PLY, ...)\n"
   "  -o OUT.mesh            the tetrahedral mesh (Medit), boundary triangles referenced by cube face id\n"
   "  --vtu OUT.vtu          the mesh for ParaView, with per-cell quality and per-vertex cube point\n"
+  "  --msh OUT.msh          the mesh for Gmsh and finite element codes (MSH 4.1): physical volume 1\n"
+  "                         \"solid\", physical surfaces 1 to 6 the cube faces\n"
+  "  --tetgen PREFIX        the mesh as TetGen's PREFIX.node, PREFIX.ele and PREFIX.face (face marker =\n"
+  "                         cube face id)\n"
   "  --parametrization F    the same tetrahedra with every vertex at its point of the unit cube\n"
+  "  --correspondence F     for each boundary vertex, the input triangle it lies on and its barycentric\n"
+  "                         coordinates there (CSV: vertex,triangle,v0,v1,v2,b0,b1,b2, all from 0)\n"
   "  --tolerance ABS        surface approximation tolerance, in the input's units\n"
   "  --relative-tolerance R tolerance as a fraction of the bounding-box diagonal (default " +
   number_text(M3::defaults::relative_tolerance) + ")\n"
@@ -131,11 +142,14 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
     } else if(a == "--check") o.check = true;
     else if(a == "--quiet") o.quiet = true;
     else if(a == "--no-sliding") o.no_sliding = true;
-    else if(a == "-o" || a == "--vtu" || a == "--parametrization" || a == "--stats" || a == "--patches" ||
-            a == "--flattened") {
+    else if(a == "-o" || a == "--vtu" || a == "--msh" || a == "--tetgen" || a == "--parametrization" ||
+            a == "--correspondence" || a == "--stats" || a == "--patches" || a == "--flattened") {
       if(!(v = value(i))) return std::nullopt;
       (a == "-o"                ? o.mesh_file
        : a == "--vtu"           ? o.vtu_file
+       : a == "--msh"           ? o.msh_file
+       : a == "--tetgen"        ? o.tetgen_prefix
+       : a == "--correspondence" ? o.correspondence_file
        : a == "--stats"         ? o.stats_file
        : a == "--patches"       ? o.patches_file
        : a == "--flattened"     ? o.flattened_file
@@ -194,9 +208,13 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
 bool distinct_paths(const Options& o, std::string& error)
 {
   namespace fs = std::filesystem;
-  const std::vector<std::pair<std::string, std::string>> outputs = {
-    {"-o", o.mesh_file},           {"--vtu", o.vtu_file},         {"--parametrization", o.parametrization_file},
-    {"--stats", o.stats_file},     {"--patches", o.patches_file}, {"--flattened", o.flattened_file}};
+  std::vector<std::pair<std::string, std::string>> outputs = {
+    {"-o", o.mesh_file},           {"--vtu", o.vtu_file},         {"--msh", o.msh_file},
+    {"--parametrization", o.parametrization_file},                {"--correspondence", o.correspondence_file},
+    {"--stats", o.stats_file},
+    {"--patches", o.patches_file}, {"--flattened", o.flattened_file}};
+  if(!o.tetgen_prefix.empty())
+    for(const char* extension : {".node", ".ele", ".face"}) outputs.emplace_back("--tetgen", o.tetgen_prefix + extension);
   auto same = [](const std::string& a, const std::string& b) {
     std::error_code ec;
     if(fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
@@ -391,6 +409,8 @@ int run(int argc, char** argv)
   cube = soup;
   for(const auto& [v, i] : index) cube.points[i] = cube_of.at(v);
   const double hausdorff = M3::two_sided_Hausdorff_distance(soup.points, soup.boundary_triangles, surface, 20000);
+  std::vector<M3::Surface_location> locations;
+  if(!o.vtu_file.empty() || !o.correspondence_file.empty()) locations = M3::boundary_locations(soup, surface);
 
   // Every file is written to a temporary first; the targets are replaced together, or none is.
   run_phase = "while writing the files";
@@ -399,7 +419,14 @@ int run(int argc, char** argv)
     if(!file.empty() && written && !stop_signal) written = files.write(file, writer);
   };
   write(o.mesh_file, [&](std::ostream& out) { return M3::IO::write_medit(out, soup); });
+  write(o.msh_file, [&](std::ostream& out) { return M3::IO::write_gmsh(out, soup); });
+  if(!o.tetgen_prefix.empty()) {
+    write(o.tetgen_prefix + ".node", [&](std::ostream& out) { return M3::IO::write_tetgen_node(out, soup); });
+    write(o.tetgen_prefix + ".ele", [&](std::ostream& out) { return M3::IO::write_tetgen_ele(out, soup); });
+    write(o.tetgen_prefix + ".face", [&](std::ostream& out) { return M3::IO::write_tetgen_face(out, soup); });
+  }
   write(o.parametrization_file, [&](std::ostream& out) { return M3::IO::write_medit(out, cube); });
+  write(o.correspondence_file, [&](std::ostream& out) { return M3::IO::write_surface_locations_csv(out, locations); });
   write(o.vtu_file, [&](std::ostream& out) {
     M3::IO::Vtu_data quality{"mean_ratio", 1, {}}, cube_point{"cube_point", 3, {}}, dihedral{"min_dihedral_angle", 1, {}};
     for(const auto& t : soup.tetrahedra) {
@@ -409,7 +436,14 @@ int run(int argc, char** argv)
       dihedral.values.push_back(*std::min_element(angles.begin(), angles.end()));
     }
     for(const auto& p : cube.points) cube_point.values.insert(cube_point.values.end(), {p.x(), p.y(), p.z()});
-    return M3::IO::write_vtu(out, soup, {quality, dihedral}, {cube_point});
+    // The boundary correspondence: -1 and zeros for the inner vertices.
+    M3::IO::Vtu_data triangle{"input_triangle", 1, {}}, barycentric{"barycentric", 3, {}};
+    for(const M3::Surface_location& l : locations) {
+      const bool located = l.triangle != M3::Surface_location::none;
+      triangle.values.push_back(located ? double(l.triangle) : -1.);
+      barycentric.values.insert(barycentric.values.end(), l.barycentric.begin(), l.barycentric.end());
+    }
+    return M3::IO::write_vtu(out, soup, {quality, dihedral}, {cube_point, triangle, barycentric});
   });
   write(o.patches_file, [&](std::ostream& out) {
     return M3::IO::write_patches_ply(out, map.surface_points(), map.triangles(), map.patches());

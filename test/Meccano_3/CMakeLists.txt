@@ -140,9 +140,9 @@ endforeach()
 set(MECCANO_CLI_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh)
 add_test(NAME cli_meshes_and_writes_every_output
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
-                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.003;-o;bear.mesh;--vtu;bear.vtu;--stats;bear.json;--parametrization;bear_cube.mesh;--patches;bear_patches.ply;--flattened;bear_flat.off"
+                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.003;-o;bear.mesh;--vtu;bear.vtu;--msh;bear.msh;--tetgen;bear;--correspondence;bear.csv;--stats;bear.json;--parametrization;bear_cube.mesh;--patches;bear_patches.ply;--flattened;bear_flat.off"
                  -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=0 after optimization.*Hausdorff distance"
-                 "-DPRESENT_FILES=bear.mesh;bear.vtu;bear.json;bear_cube.mesh;bear_patches.ply;bear_flat.off"
+                 "-DPRESENT_FILES=bear.mesh;bear.vtu;bear.msh;bear.node;bear.ele;bear.face;bear.csv;bear.json;bear_cube.mesh;bear_patches.ply;bear_flat.off"
                  -DWORKING_DIRECTORY=${MECCANO_CLI_MESH_DIR}
                  -P ${MECCANO_EXPECT_RUN})
 set_tests_properties(cli_meshes_and_writes_every_output PROPERTIES LABELS cli FIXTURES_SETUP cli_mesh)
@@ -154,19 +154,58 @@ foreach(file bear.mesh bear_cube.mesh)
   set_tests_properties(cli_output_${file}_is_valid PROPERTIES LABELS cli FIXTURES_REQUIRED cli_mesh)
 endforeach()
 
+# The mesh files read back by Gmsh (python3-gmsh) and meshio (python3-meshio), with the same counts;
+# the boundary correspondence against the input file.
+find_program(MECCANO_DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(MECCANO_DEBIAN_PYTHON3)
+  execute_process(COMMAND ${MECCANO_DEBIAN_PYTHON3} -c "import gmsh, meshio, numpy" RESULT_VARIABLE import_status
+                  OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(MECCANO_DEBIAN_PYTHON3 AND import_status EQUAL 0)
+  add_test(NAME cli_outputs_read_back_by_gmsh_and_meshio
+           COMMAND ${MECCANO_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/read_back_outputs.py ${MECCANO_CLI_MESH_DIR} bear
+                   ${MECCANO_DATA_DIR}/bear_bis.off)
+  set_tests_properties(cli_outputs_read_back_by_gmsh_and_meshio PROPERTIES LABELS cli FIXTURES_REQUIRED cli_mesh)
+else()
+  message(NOTICE "python3-gmsh or python3-meshio not found: the mesh files are not read back by Gmsh and meshio")
+endif()
+
 # The examples run (on CGAL's data set, extracted into the build tree).
 foreach(example mesh_a_file named_parameters volume_parametrization untangle_a_mesh)
   add_test(NAME example_${example} COMMAND ${example} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(example_${example} PROPERTIES LABELS example)
 endforeach()
 
+# The Python module, with Debian's pytest (and meshio for the round trip).
+if(TARGET meccano)
+  execute_process(COMMAND ${MECCANO_DEBIAN_PYTHON3} -c "import pytest, meshio, numpy" RESULT_VARIABLE import_status
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(import_status EQUAL 0)
+    add_test(NAME python_module
+             COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${MECCANO_PYTHON_MODULE_DIR} MECCANO_DATA_DIR=${MECCANO_DATA_DIR}
+                     ${MECCANO_DEBIAN_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_module PROPERTIES LABELS python)
+  else()
+    message(NOTICE "python3-pytest or python3-meshio not found: the Python module is not tested")
+  endif()
+endif()
+
+# A project outside the tree builds and runs against the installed package (`cmake --install`).
+find_program(MECCANO_CCACHE ccache)
+add_test(NAME installed_package_builds_a_user_project
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/installed_package
+                 -DUSER_PROJECT=${CMAKE_CURRENT_SOURCE_DIR}/installed_package
+                 -DEXAMPLE_SOURCE=${PROJECT_SOURCE_DIR}/examples/Meccano_3/mesh_a_file.cpp
+                 -DINPUT=${MECCANO_DATA_DIR}/sphere.off -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${MECCANO_CCACHE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_package.cmake)
+set_tests_properties(installed_package_builds_a_user_project PROPERTIES LABELS install TIMEOUT 900)
+
 # The quality toolkit against an independent numpy computation, on TetGen's mesh of the armadillo.
 find_program(MECCANO_TETGEN tetgen)
-find_program(MECCANO_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(MECCANO_TETGEN AND MECCANO_PYTHON3)
+if(MECCANO_TETGEN AND MECCANO_DEBIAN_PYTHON3)
   add_test(NAME quality_matches_numpy_on_tetgen_armadillo
            COMMAND ${CMAKE_COMMAND} -DTETGEN=${MECCANO_TETGEN} -DMEASURE=$<TARGET_FILE:measure_mesh>
-                   -DPYTHON=${MECCANO_PYTHON3} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/independent_quality.py
+                   -DPYTHON=${MECCANO_DEBIAN_PYTHON3} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/independent_quality.py
                    -DINPUT=${MECCANO_DATA_DIR}/armadillo.off -DFLAGS=-pYQ
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tetgen_armadillo
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/quality_against_numpy.cmake)

@@ -8,10 +8,10 @@
 #define CGAL_MECCANO_3_IO_MEDIT_H
 
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
+#include <CGAL/Meccano_3/internal/Text_writer.h>
 
 #include <CGAL/number_utils.h>
 
-#include <charconv>
 #include <istream>
 #include <limits>
 #include <ostream>
@@ -21,51 +21,16 @@ namespace CGAL {
 namespace Meccano_3 {
 namespace IO {
 
-namespace internal {
-
-// Text written in large blocks, numbers formatted by std::to_chars: several times faster than the
-// stream's formatting, and a double's text is the shortest that reads back as the same double.
-class Text_writer
-{
-public:
-  explicit Text_writer(std::ostream& os) : os_(os) {}
-  ~Text_writer() { flush(); }
-  template <class Number>
-  Text_writer& operator<<(Number x)
-  {
-    char text[32];
-    const auto end = std::to_chars(text, text + sizeof text, x).ptr;
-    buffer_.append(text, end);
-    if(buffer_.size() > (1 << 20)) flush();
-    return *this;
-  }
-  Text_writer& operator<<(const char* text)
-  {
-    buffer_ += text;
-    return *this;
-  }
-  void flush()
-  {
-    os_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-    buffer_.clear();
-  }
-
-private:
-  std::ostream& os_;
-  std::string buffer_;
-};
-
-} // namespace internal
-
 /// \ingroup PkgMeccano3IO
 /// Writes `soup` in Medit's ASCII format, every coordinate with the shortest text that reads back
-/// as the same double.
+/// as the same double (version 2: double-precision reals; readers such as meshio read the reals of
+/// version 1 as single precision).
 template <class Point>
 bool write_medit(std::ostream& os, const Tetrahedron_soup<Point>& soup)
 {
   {
     internal::Text_writer out(os);
-    out << "MeshVersionFormatted 1\nDimension 3\nVertices\n" << soup.points.size() << "\n";
+    out << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << soup.points.size() << "\n";
     for(const Point& p : soup.points)
       out << CGAL::to_double(p.x()) << " " << CGAL::to_double(p.y()) << " " << CGAL::to_double(p.z()) << " 0\n";
     out << "Triangles\n" << soup.boundary_triangles.size() << "\n";
