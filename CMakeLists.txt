@@ -68,7 +68,7 @@ if(EXISTS "${MECCANO_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${MECCANO_DATA_DIR}/arm
   endif()
 endif()
 if(NOT EXISTS "${MECCANO_DATA_DIR}/armadillo.off")
-  message(FATAL_ERROR "CGAL's data set is missing: install the Debian package libcgal-demo")
+  message(NOTICE "CGAL's data set (Debian's libcgal-demo) not found: the tests are left out")
 endif()
 
 # TetGen's library (Debian's libtet1.5-dev), for the comparison benchmark and its tests.
@@ -80,7 +80,7 @@ if(TETGEN_LIBRARY AND TETGEN_INCLUDE_DIR)
   target_compile_definitions(Meccano_3_tetgen INTERFACE TETLIBRARY)
   target_link_libraries(Meccano_3_tetgen INTERFACE ${TETGEN_LIBRARY})
 else()
-  message(WARNING "TetGen's library (libtet1.5-dev) not found: no comparison with TetGen")
+  message(NOTICE "TetGen's library (libtet1.5-dev) not found: no comparison with TetGen")
 endif()
 
 # The manual (Debian's doxygen): `cmake --build build --target meccano_doc`, into build/doc/html.

@@ -1,5 +1,10 @@
 # Tests of Meccano_3: one program per stage (GoogleTest), plus runs of the command-line program.
-find_package(GTest REQUIRED)
+# Without GoogleTest (libgtest-dev) or CGAL's data set (libcgal-demo) there is no test suite.
+find_package(GTest QUIET)
+if(NOT GTest_FOUND OR NOT EXISTS "${MECCANO_DATA_DIR}/armadillo.off")
+  message(NOTICE "GoogleTest (libgtest-dev) or CGAL's data set (libcgal-demo) not found: the tests are left out")
+  return()
+endif()
 include(GoogleTest)
 
 # Every closed genus-zero mesh of CGAL's data set (what the input check accepts).
@@ -211,7 +216,7 @@ if(MECCANO_TETGEN AND MECCANO_DEBIAN_PYTHON3)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/quality_against_numpy.cmake)
   set_tests_properties(quality_matches_numpy_on_tetgen_armadillo PROPERTIES LABELS quality)
 else()
-  message(FATAL_ERROR "tetgen and python3 (with numpy) are needed by the tests")
+  message(NOTICE "tetgen or Debian's python3 not found: the quality toolkit is not checked against numpy")
 endif()
 
 # The comparison's claims (TetGen through libtet, Mesh_3).
@@ -220,5 +225,5 @@ if(TARGET Meccano_3_tetgen)
   target_include_directories(test_comparison PRIVATE ${PROJECT_SOURCE_DIR}/benchmark/Meccano_3)
   target_link_libraries(test_comparison PRIVATE Meccano_3_tetgen)
 else()
-  message(FATAL_ERROR "TetGen's library (libtet1.5-dev) is needed by the tests")
+  message(NOTICE "TetGen's library (libtet1.5-dev) not found: the comparison's claims are not tested")
 endif()
