@@ -75,7 +75,8 @@ std::string number_text(double x)
 // The options' defaults are the library's.
 const std::string usage = std::string() +
   "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--msh OUT.msh] [--tetgen PREFIX]\n"
-  "                      [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv] [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
+  "                      [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv]\n"
+  "                      [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
   "                      [--repair-rounds R] [--max-work W] [--no-sliding] [--cubes N0,N1,N2]\n"
   "                      [--max-memory GIB] [--threads N] [--quiet] [--check]\n"
