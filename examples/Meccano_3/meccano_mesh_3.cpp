@@ -3,7 +3,8 @@
 //
 // meccano_mesh_3: the command-line front end of the package.
 //   meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--msh OUT.msh] [--tetgen PREFIX]
-//                  [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv] [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]
+//                  [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv]
+//                  [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]
 //                  [--patches OUT.ply] [--flattened OUT.off] [--cubes N0,N1,N2] [--threads N] [--quiet] [--check]
 // Exit status: 0 success, 2 usage error, 3 unreadable input, 4 input refused, 5 meshing failed (or an
 // output could not be written), 128 + the signal when SIGINT, SIGTERM or SIGHUP stopped it.

@@ -88,8 +88,7 @@ bool write_gmsh(std::ostream& os, const Tetrahedron_soup<Point>& soup)
     out << "\n$EndEntities\n$Nodes\n1 " << soup.points.size() << " 1 " << soup.points.size() << "\n3 1 0 "
         << soup.points.size() << "\n";
     for(std::size_t i = 1; i <= soup.points.size(); ++i) out << i << "\n";
-    for(const Point& p : soup.points)
-      out << CGAL::to_double(p.x()) << " " << CGAL::to_double(p.y()) << " " << CGAL::to_double(p.z()) << "\n";
+    for(const Point& p : soup.points) out.point(p) << "\n";
     out << "$EndNodes\n$Elements\n"
         << patches.size() + 1 << " " << triangles + tetrahedra << " 1 " << triangles + tetrahedra << "\n";
     std::size_t tag = 1;

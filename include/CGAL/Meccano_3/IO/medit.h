@@ -10,8 +10,6 @@
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/internal/Text_writer.h>
 
-#include <CGAL/number_utils.h>
-
 #include <istream>
 #include <limits>
 #include <ostream>
@@ -31,8 +29,7 @@ bool write_medit(std::ostream& os, const Tetrahedron_soup<Point>& soup)
   {
     internal::Text_writer out(os);
     out << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << soup.points.size() << "\n";
-    for(const Point& p : soup.points)
-      out << CGAL::to_double(p.x()) << " " << CGAL::to_double(p.y()) << " " << CGAL::to_double(p.z()) << " 0\n";
+    for(const Point& p : soup.points) out.point(p) << " 0\n";
     out << "Triangles\n" << soup.boundary_triangles.size() << "\n";
     for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
       const auto& t = soup.boundary_triangles[i];

@@ -11,8 +11,6 @@
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/internal/Text_writer.h>
 
-#include <CGAL/number_utils.h>
-
 #include <fstream>
 #include <istream>
 #include <ostream>
@@ -32,8 +30,7 @@ bool write_tetgen_node(std::ostream& os, const Tetrahedron_soup<Point>& soup)
     internal::Text_writer out(os);
     out << soup.points.size() << " 3 0 0\n";
     std::size_t i = 1;
-    for(const Point& p : soup.points)
-      out << i++ << " " << CGAL::to_double(p.x()) << " " << CGAL::to_double(p.y()) << " " << CGAL::to_double(p.z()) << "\n";
+    for(const Point& p : soup.points) (out << i++ << " ").point(p) << "\n";
   }
   return bool(os);
 }

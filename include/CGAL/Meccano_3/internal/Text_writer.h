@@ -6,6 +6,8 @@
 #ifndef CGAL_MECCANO_3_INTERNAL_TEXT_WRITER_H
 #define CGAL_MECCANO_3_INTERNAL_TEXT_WRITER_H
 
+#include <CGAL/number_utils.h>
+
 #include <charconv>
 #include <ostream>
 #include <string>
@@ -36,6 +38,12 @@ public:
   {
     buffer_ += text;
     return *this;
+  }
+  /// A point's three coordinates, separated by spaces.
+  template <class Point>
+  Text_writer& point(const Point& p)
+  {
+    return *this << CGAL::to_double(p.x()) << " " << CGAL::to_double(p.y()) << " " << CGAL::to_double(p.z());
   }
   void flush()
   {
