@@ -9,6 +9,8 @@ add_executable(benchmark_uniform_bisection benchmark_uniform_bisection.cpp)
 target_link_libraries(benchmark_uniform_bisection PRIVATE CGAL::Meccano_3)
 add_executable(benchmark_stages benchmark_stages.cpp)
 target_link_libraries(benchmark_stages PRIVATE CGAL::Meccano_3)
+add_executable(benchmark_adaptivity benchmark_adaptivity.cpp)
+target_link_libraries(benchmark_adaptivity PRIVATE CGAL::Meccano_3)
 add_executable(compare_relocations compare_relocations.cpp)
 target_link_libraries(compare_relocations PRIVATE CGAL::Meccano_3)
 # The comparison with TetGen and CGAL Mesh_3.

@@ -6,6 +6,8 @@
 // mesh and the median time of every stage (placement + partition + face maps is the surface half of
 // the method; refinement is refine_to_surface() alone, the surface-driven Kossaczky bisection).
 
+#include "statistics.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 #include <CGAL/Surface_mesh.h>
@@ -26,18 +28,6 @@
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 namespace M3 = CGAL::Meccano_3;
-
-namespace {
-
-double median(std::vector<double> x)
-{
-  std::sort(x.begin(), x.end());
-  const std::size_t n = x.size();
-  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
-}
-
-
-} // namespace
 
 int main(int argc, char** argv)
 {

@@ -10,7 +10,9 @@ It runs build/examples/Meccano_3/meccano_mesh_3 on the input with every output, 
 matplotlib (Debian's python3-matplotlib): the surface partition coloured by patch, the face maps on
 the cube, the cube mesh after refinement, a cross-section of the mesh coloured by mean ratio and the
 quality histogram. On the second input, an elongated solid, it draws the box meccano: the partition,
-the box's mesh and the solid's mesh.
+the box's mesh and the solid's mesh. On the first input again, it runs the example
+adaptive_refinement and draws cross-sections of the mesh before and after its five local
+refinements, coloured by bisection level (read back from its VTU files with meshio).
 """
 import json
 import os
@@ -147,6 +149,7 @@ def cross_section(vertices, tetrahedra, axis, level):
 
 
 PROGRAM = os.path.join(ROOT, "build", "examples", "Meccano_3", "meccano_mesh_3")
+ADAPTIVE = os.path.join(ROOT, "build", "examples", "Meccano_3", "adaptive_refinement")
 
 
 def run(surface):
@@ -182,12 +185,47 @@ def box_figure(surface):
     plt.close(fig)
 
 
+def adaptive_figure(surface):
+    """Cross-sections through the refined region, before and after five refinements, by level."""
+    import meshio
+    with tempfile.TemporaryDirectory() as work:
+        subprocess.run([ADAPTIVE, surface, work], check=True, stdout=subprocess.DEVNULL)
+        steps = [meshio.read(os.path.join(work, "step_%d.vtu" % k)) for k in (0, 5)]
+    levels = [np.ravel(m.cell_data["level"][0]) for m in steps]
+    # The refinement is around the input's vertex nearest to the centre of its bounding box, as the
+    # example picks it: the plane through it across the first axis, seen within a sixth of the diagonal.
+    surface_vertices = read_off(surface)[0]
+    centre = (surface_vertices.min(0) + surface_vertices.max(0)) / 2
+    top = surface_vertices[np.argmin(np.linalg.norm(surface_vertices - centre, axis=1))]
+    window = np.linalg.norm(np.ptp(surface_vertices, axis=0)) / 6
+    sections = []
+    for m, level in zip(steps, levels):
+        polygons, cut = cross_section(m.points, m.cells_dict["tetra"], 0, top[0] + 1e-4 * np.ptp(m.points[:, 0]))
+        near = [k for k, polygon in enumerate(polygons) if np.abs(polygon - top[1:]).min(0).max() < window]
+        sections.append(([polygons[k] for k in near], level[cut[near]]))
+    low, high = min(l.min() for _, l in sections), max(l.max() for _, l in sections)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 5))
+    for ax, m, (polygons, level), title in zip(axes, steps, sections, ["as built", "refined five times"]):
+        collection = PolyCollection(polygons, array=level, cmap="viridis", edgecolors=(0, 0, 0, 0.4), linewidths=0.1)
+        collection.set_clim(low, high)
+        ax.add_collection(collection)
+        ax.set_xlim(top[1] - window, top[1] + window)
+        ax.set_ylim(top[2] - window, top[2] + window)
+        ax.set_aspect("equal")
+        ax.axis("off")
+        ax.set_title("%s: %d tetrahedra" % (title, len(m.cells_dict["tetra"])))
+    fig.colorbar(collection, ax=axes, shrink=0.7, label="bisection level")
+    fig.savefig(os.path.join(FIG, "adaptive_refinement.png"), dpi=70)
+    plt.close(fig)
+
+
 def main():
     meshes = os.path.join(ROOT, "build", "data", "meshes")
     surface = sys.argv[1] if len(sys.argv) > 1 else os.path.join(meshes, "armadillo.off")
     elongated = sys.argv[2] if len(sys.argv) > 2 else os.path.join(meshes, "beam.off")
     os.makedirs(FIG, exist_ok=True)
     box_figure(elongated)
+    adaptive_figure(surface)
     ((vertices, triangles, patches), (flat, flat_triangles), (mesh_vertices, boundary, references, tetrahedra),
      (cube_vertices, _, _, _), stats) = run(surface)
 

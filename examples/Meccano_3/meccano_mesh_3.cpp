@@ -4,7 +4,7 @@
 // meccano_mesh_3: the command-line front end of the package.
 //   meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--msh OUT.msh] [--tetgen PREFIX]
 //                  [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv]
-//                  [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]
+//                  [--tolerance ABS | --relative-tolerance REL] [--size H] [--stats OUT.json]
 //                  [--patches OUT.ply] [--flattened OUT.off] [--cubes N0,N1,N2] [--threads N] [--quiet] [--check]
 // Exit status: 0 success, 2 usage error, 3 unreadable input, 4 input refused, 5 meshing failed (or an
 // output could not be written), 128 + the signal when SIGINT, SIGTERM or SIGHUP stopped it.
@@ -58,7 +58,7 @@ struct Options
 {
   std::string input, mesh_file, vtu_file, msh_file, tetgen_prefix, parametrization_file, correspondence_file,
     stats_file, patches_file, flattened_file;
-  std::optional<double> tolerance, relative_tolerance, max_memory_gib, max_work;
+  std::optional<double> tolerance, relative_tolerance, size, max_memory_gib, max_work;
   std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds;
   std::optional<std::array<int, 3>> cubes;
   int threads = 0;
@@ -77,7 +77,7 @@ std::string number_text(double x)
 const std::string usage = std::string() +
   "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--msh OUT.msh] [--tetgen PREFIX]\n"
   "                      [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv]\n"
-  "                      [--tolerance ABS | --relative-tolerance REL] [--stats OUT.json]\n"
+  "                      [--tolerance ABS | --relative-tolerance REL] [--size H] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
   "                      [--repair-rounds R] [--max-work W] [--no-sliding] [--cubes N0,N1,N2]\n"
   "                      [--max-memory GIB] [--threads N] [--quiet] [--check]\n"
@@ -94,6 +94,7 @@ const std::string usage = std::string() +
   "  --tolerance ABS        surface approximation tolerance, in the input's units\n"
   "  --relative-tolerance R tolerance as a fraction of the bounding-box diagonal (default " +
   number_text(M3::defaults::relative_tolerance) + ")\n"
+  "  --size H               no edge longer than H in the solid, in the input's units (besides the tolerance)\n"
   "  --stats OUT.json       figures of every stage\n"
   "  --patches OUT.ply      the surface partitioned into six patches (face property patch = cube face id)\n"
   "  --flattened OUT.off    the partitioned surface with every vertex at its point on the unit cube\n"
@@ -156,13 +157,15 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--patches"       ? o.patches_file
        : a == "--flattened"     ? o.flattened_file
                                 : o.parametrization_file) = v;
-    } else if(a == "--tolerance" || a == "--relative-tolerance" || a == "--max-memory" || a == "--max-work") {
+    } else if(a == "--tolerance" || a == "--relative-tolerance" || a == "--size" || a == "--max-memory" ||
+               a == "--max-work") {
       if(!(v = value(i))) return std::nullopt;
       auto x = number(v, a, a == "--max-work");
       if(!x) return std::nullopt;
       (a == "--tolerance"    ? o.tolerance
        : a == "--max-memory" ? o.max_memory_gib
        : a == "--max-work"   ? o.max_work
+       : a == "--size"       ? o.size
                              : o.relative_tolerance) = *x;
     } else if(a == "--threads" || a == "--max-level" || a == "--max-sweeps" || a == "--sliding-sweeps" ||
               a == "--repair-rounds") {
@@ -375,6 +378,7 @@ int run(int argc, char** argv)
               .sliding_sweeps(o.sliding_sweeps.value_or(M3::defaults::sliding_sweeps))
               .repair_rounds(o.repair_rounds.value_or(M3::defaults::repair_rounds))
               .max_work(o.max_work.value_or(M3::defaults::max_work))
+              .cell_size(o.size.value_or(std::numeric_limits<double>::infinity()))
               .boundary_sliding(!o.no_sliding)
               .stop_requested([] { return stop_signal != 0; })
               .max_memory(o.max_memory_gib ? *o.max_memory_gib * double(1u << 30)

@@ -7,12 +7,10 @@
 #ifndef CGAL_MECCANO_MESH_3_H
 #define CGAL_MECCANO_MESH_3_H
 
+#include <CGAL/Meccano_3/Meccano_mesh_3.h>
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
-#include <CGAL/Meccano_3/internal/Meccano_mesher.h>
-#include <CGAL/Meccano_3/internal/Unit_box.h>
 #include <CGAL/Meccano_3/parameters.h>
-#include <CGAL/Meccano_3/surface_diagnosis.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Kernel_traits.h>
@@ -30,153 +28,48 @@ namespace CGAL {
 namespace Meccano_3 {
 namespace internal {
 
-// The stages of `meccano_mesh_3()`, which catches what they cannot allocate.
+// `meccano_mesh_3()`, which catches what it cannot allocate: a `Meccano_mesh_3` built, then stored in
+// the C3T3.
 template <class TriangleMesh, class C3T3, class NamedParameters>
 Meccano_result meccano_mesh_3_stages(const TriangleMesh& surface, C3T3& c3t3, const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using CGAL::parameters::is_default_parameter;
-  namespace M3 = Meccano_3;
   namespace mnp = Meccano_3::internal_np;
   using K = CGAL::Exact_predicates_inexact_constructions_kernel; // the package computes in doubles
-  const auto start = std::chrono::steady_clock::now();
-
-  M3::internal::Meccano_settings settings;
-  settings.tolerance = choose_parameter(get_parameter(np, mnp::tolerance), 0.);
-  settings.relative_tolerance = choose_parameter(get_parameter(np, mnp::relative_tolerance), M3::defaults::relative_tolerance);
-  settings.surface_error = choose_parameter(get_parameter(np, mnp::surface_error), M3::Surface_error::PARAMETRIC);
-  if(!is_default_parameter<NamedParameters, mnp::meccano_center_t>::value)
-    settings.center = std::array<double, 3>(choose_parameter(get_parameter(np, mnp::meccano_center), std::array<double, 3>{}));
-  if(!is_default_parameter<NamedParameters, mnp::meccano_size_t>::value)
-    settings.size = double(choose_parameter(get_parameter(np, mnp::meccano_size), 0.));
-  if(!is_default_parameter<NamedParameters, mnp::meccano_axes_t>::value)
-    settings.axes = std::array<std::array<double, 3>, 3>(
-      choose_parameter(get_parameter(np, mnp::meccano_axes), std::array<std::array<double, 3>, 3>{}));
-  bool cubes_in_range = true;
-  if constexpr(!is_default_parameter<NamedParameters, mnp::meccano_cubes_t>::value) {
-    const auto cubes = get_parameter(np, mnp::meccano_cubes);
-    std::array<unsigned, 3> n{};
-    for(int i = 0; i < 3; ++i) {
-      cubes_in_range = cubes_in_range && cubes[i] >= 1 && cubes[i] <= 64;
-      n[i] = cubes_in_range ? static_cast<unsigned>(cubes[i]) : 1u;
-    }
-    cubes_in_range = cubes_in_range && n[0] * n[1] * n[2] <= 4096;
-    settings.cubes = n;
-  }
-  settings.box_elongation = choose_parameter(get_parameter(np, mnp::box_elongation), M3::defaults::box_elongation);
-  settings.meccano_attempts = choose_parameter(get_parameter(np, mnp::meccano_attempts), M3::defaults::meccano_attempts);
-  settings.retry_quality = choose_parameter(get_parameter(np, mnp::retry_quality), M3::defaults::retry_quality);
-  settings.principal_axes = choose_parameter(get_parameter(np, mnp::principal_axes), true);
-  settings.max_level = choose_parameter(get_parameter(np, mnp::max_level), M3::defaults::max_level);
-  settings.max_tetrahedra = choose_parameter(get_parameter(np, mnp::max_tetrahedra), M3::defaults::max_tetrahedra);
-  settings.max_memory = choose_parameter(get_parameter(np, mnp::max_memory),
-                                         M3::defaults::memory_fraction * M3::internal::usable_memory());
-  if constexpr(!is_default_parameter<NamedParameters, mnp::stop_requested_t>::value)
-    settings.stop_requested = get_parameter(np, mnp::stop_requested);
-  settings.max_sweeps = choose_parameter(get_parameter(np, mnp::max_sweeps), M3::defaults::max_sweeps);
-  settings.boundary_sliding = choose_parameter(get_parameter(np, mnp::boundary_sliding), true);
-  settings.sliding_sweeps = choose_parameter(get_parameter(np, mnp::sliding_sweeps), M3::defaults::sliding_sweeps);
-  settings.repair_rounds = choose_parameter(get_parameter(np, mnp::repair_rounds), M3::defaults::repair_rounds);
-  settings.max_work = choose_parameter(get_parameter(np, mnp::max_work), M3::defaults::max_work);
-  auto visitor = choose_parameter(get_parameter(np, mnp::visitor), M3::Default_meccano_visitor());
-  M3::Cube_surface_map<K>* map_output =
-    choose_parameter(get_parameter(np, mnp::surface_map_output), static_cast<M3::Cube_surface_map<K>*>(nullptr));
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, surface));
-
-  M3::Meccano_result result;
   c3t3.clear();
-  auto finish = [&](M3::Error_code code, const std::string& message) {
-    result.status = code;
-    if(!message.empty()) result.message = message;
-    result.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
-  };
-  if(!(settings.tolerance >= 0) || !(settings.relative_tolerance > 0) || settings.max_level < 0 ||
-     settings.max_sweeps < 0 || settings.sliding_sweeps < 0 || (settings.size && !(*settings.size > 0)) ||
-     !cubes_in_range || !(settings.box_elongation >= 1) || settings.meccano_attempts < 1 ||
-     !(settings.retry_quality <= 1) || !(settings.max_memory >= 0) || !(settings.max_work >= 0))
-    return finish(M3::Error_code::INVALID_PARAMETER, "a tolerance, size, number of cubes or limit is out of range");
+  Meccano_mesh_3<K> mesh;
+  Meccano_result result = mesh.build(surface, np);
+  if(!result.success()) return result;
 
-  // 1. The input check, on a copy that the method owns (triangulated, outward).
-  CGAL::Surface_mesh<K::Point_3> checked;
-  const auto check_start = std::chrono::steady_clock::now();
-  result.input = M3::diagnose_surface(surface, checked, vpm);
-  result.seconds_of(M3::Meccano_stage::INPUT_CHECK) =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count();
-  visitor(M3::Meccano_stage::INPUT_CHECK, result);
-  if(!result.input.accepted()) return finish(result.input.status, result.input.message);
-
-  // The method computes in a unit box, where no finite input overflows and its units change nothing
-  // but rounding; points and lengths go back to the input's units at the end.
-  const M3::internal::Unit_box unit = M3::internal::Unit_box::of(CGAL::Polygon_mesh_processing::bbox(checked));
-  for(auto v : vertices(checked)) {
-    const M3::internal::Vec3 u = unit.to_unit(M3::internal::to_vec(checked.point(v)));
-    checked.point(v) = K::Point_3(u[0], u[1], u[2]);
-  }
-  settings.tolerance = unit.to_unit(settings.tolerance);
-  if(settings.center) settings.center = unit.to_unit(*settings.center);
-  if(settings.size) settings.size = unit.to_unit(*settings.size);
-  settings.unit_box = unit;
-
-  // 2.-7. The stages.
-  M3::Cube_surface_map<K> local_map;
-  M3::Cube_surface_map<K>& map = map_output ? *map_output : local_map;
-  M3::internal::Meccano_volume volume;
-  {
-    // The mesher (with the refinement tree) is gone before the output: its memory is reused.
-    M3::internal::Meccano_mesher<K, decltype(visitor)> mesher(settings, visitor);
-    mesher.run(checked, result, map, volume);
-  }
-  result.tolerance = unit.from_unit(result.tolerance);
-  result.bounding_box_diagonal = unit.from_unit(result.bounding_box_diagonal);
-  result.refinement.max_error = unit.from_unit(result.refinement.max_error);
-  M3::Meccano_placement& placement = result.placement;
-  placement.center = unit.from_unit(placement.center);
-  placement.size = unit.from_unit(placement.size);
-  placement.clearance = unit.from_unit(placement.clearance);
-  for(double& e : placement.extents) e = unit.from_unit(e);
-  if(result.status != M3::Error_code::SUCCESS) return finish(result.status, "");
-  for(auto& p : volume.positions) p = unit.from_unit(p);
-  if(map_output) map_output->transform_surface([&](const M3::internal::Vec3& u) { return unit.from_unit(u); });
-
-  // The result: checked with exact predicates, then stored in the C3T3.
   const auto output_start = std::chrono::steady_clock::now();
-  M3::Tetrahedron_soup<K::Point_3> soup;
-  for(const auto& p : volume.positions) soup.points.emplace_back(p[0], p[1], p[2]);
-  soup.tetrahedra = std::move(volume.leaves.tetrahedra);
-  soup.boundary_triangles = std::move(volume.leaves.boundary_triangles);
-  soup.boundary_patches.assign(volume.leaves.boundary_patches.begin(), volume.leaves.boundary_patches.end());
-  result.quality = M3::measure_mesh_quality(soup.points, soup.tetrahedra);
-  const auto face_uses = M3::internal::sorted_face_uses(soup.tetrahedra);
-  result.boundary = M3::internal::check_boundary(soup.points.size(), soup.tetrahedra, face_uses);
-  result.tetrahedra = soup.tetrahedra.size();
-  result.vertices = soup.points.size();
-  result.boundary_triangles = soup.boundary_triangles.size();
-  result.boundary_vertices = result.boundary.boundary_vertices;
-  result.inverted_after_optimization = result.quality.inverted + result.quality.degenerate;
-  if(!result.quality.valid())
-    return finish(M3::Error_code::INVERTED_TETRAHEDRA,
-                  std::to_string(result.quality.inverted) + " inverted and " + std::to_string(result.quality.degenerate) +
-                    " flat tetrahedra are left after the optimization (" + std::to_string(result.inverted_after_mapping) +
-                    " after mapping the boundary, " + std::to_string(result.inverted_after_relocation) +
-                    " after relocating the inner vertices); " +
-                    M3::internal::where_inverted(soup.points, soup.tetrahedra, volume.leaves.vertex_face));
+  // The mesh as arrays, then the mesh object (with the refinement tree) freed before the C3T3 is
+  // made: the C3T3 reuses its memory.
+  const Tetrahedron_soup<K::Point_3> soup = mesh.tetrahedron_soup();
+  const std::vector<K::Point_3> cube_points = mesh.cube_points();
+  Cube_surface_map<K>* map_output =
+    choose_parameter(get_parameter(np, mnp::surface_map_output), static_cast<Cube_surface_map<K>*>(nullptr));
+  if(map_output) *map_output = mesh.take_surface_map();
+  mesh.clear();
   std::vector<typename C3T3::Vertex_handle> handles;
-  if(!M3::internal::tetrahedron_soup_to_c3t3(soup, face_uses, c3t3, &handles))
-    return finish(M3::Error_code::OUTPUT_FAILED, "the mesh could not be stored in the C3T3");
-  if constexpr(!is_default_parameter<NamedParameters, mnp::parametrization_map_t>::value) {
+  if(!Meccano_3::tetrahedron_soup_to_c3t3(soup, c3t3, &handles)) {
+    c3t3.clear();
+    result.status = Error_code::OUTPUT_FAILED;
+    result.message = "the mesh could not be stored in the C3T3";
+    return result;
+  }
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, mnp::parametrization_map_t>::value) {
     auto parametrization = get_parameter(np, mnp::parametrization_map);
     using Value = typename boost::property_traits<decltype(parametrization)>::value_type;
     for(std::size_t v = 0; v < handles.size(); ++v)
-      put(parametrization, handles[v], Value(volume.cube_points[v][0], volume.cube_points[v][1], volume.cube_points[v][2]));
+      put(parametrization, handles[v], Value(cube_points[v].x(), cube_points[v].y(), cube_points[v].z()));
   }
-  result.seconds_of(M3::Meccano_stage::OUTPUT) =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - output_start).count();
-  result.message = "meshed: " + std::to_string(result.tetrahedra) + " tetrahedra, " +
-                   std::to_string(result.vertices) + " vertices";
-  visitor(M3::Meccano_stage::OUTPUT, result);
-  return finish(M3::Error_code::SUCCESS, "");
+  const double output_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - output_start).count();
+  result.seconds_of(Meccano_stage::OUTPUT) = output_seconds;
+  result.total_seconds += output_seconds;
+  auto visitor = choose_parameter(get_parameter(np, mnp::visitor), Default_meccano_visitor());
+  visitor(Meccano_stage::OUTPUT, result);
+  return result;
 }
 
 } // namespace internal
@@ -247,6 +140,14 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
       the boundary triangles (`GEOMETRIC`, with a margin of 15%)}
     \cgalParamType{`Meccano_3::Surface_error`}
     \cgalParamDefault{`Meccano_3::Surface_error::PARAMETRIC`}
+  \cgalParamNEnd
+  \cgalParamNBegin{cell_size}
+    \cgalParamDescription{the largest edge length in the solid: a tetrahedron whose longest edge is longer than
+      the size at its centroid is bisected (after the tolerance is met, with a local optimization around
+      the new vertices) until none is left; both bounds then hold}
+    \cgalParamType{a `double`, or a callable `double(const Point_3&)` of the point in the solid (in the
+      surface's units, positive everywhere)}
+    \cgalParamDefault{none: the sizes are those the tolerance needs}
   \cgalParamNEnd
   \cgalParamNBegin{meccano_center}
     \cgalParamDescription{the centre of the cube, which must be inside the solid}

@@ -44,6 +44,7 @@ meccano_add_test(test_nested_tetrahedral_mesh)
 meccano_add_test(test_surface_partition)
 meccano_add_test(test_refine_to_surface)
 meccano_add_test(test_untangle_and_smooth)
+meccano_add_test(test_meccano_mesh_adaptation)
 meccano_add_test(test_meccano_mesh_3 LARGE "CGALData/*:Stress/*")
 
 # Runs a program and checks its exit status, its output, and which files it wrote.
@@ -176,7 +177,7 @@ else()
 endif()
 
 # The examples run (on CGAL's data set, extracted into the build tree).
-foreach(example mesh_a_file named_parameters volume_parametrization untangle_a_mesh)
+foreach(example mesh_a_file named_parameters volume_parametrization untangle_a_mesh adaptive_refinement)
   add_test(NAME example_${example} COMMAND ${example} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(example_${example} PROPERTIES LABELS example)
 endforeach()

@@ -162,6 +162,10 @@ public:
   Leaf_mesh leaf_mesh() const
   {
     Leaf_mesh m;
+    m.points.reserve(live_vertices_);
+    m.nested_vertex.reserve(live_vertices_);
+    m.tetrahedra.reserve(leaves_);
+    m.elements.reserve(leaves_);
     std::vector<Index> index(points_.size(), none);
     for_each_leaf([&](Index e) {
       for(Index v : elements_[e].vertices) index[v] = 0;
@@ -252,19 +256,45 @@ public:
   /// of elements restored as leaves.
   std::size_t coarsen_marked()
   {
+    std::vector<Index> marked;
+    for_each_leaf([&](Index e) {
+      if(elements_[e].mark < 0) marked.push_back(e);
+    });
+    return coarsen(marked, [](Index, Index) {});
+  }
+
+  /// Coarsens as `coarsen_marked()` does, looking only at the parents of the leaves `marked` (those
+  /// with a negative mark count) and at the parents of the elements it restores. Before each element
+  /// is restored, `restored_element(element, first_child)` is called (it may change the children's
+  /// marks: the element's mark becomes the larger of theirs plus one).
+  template <class IndexRange, class Restored>
+  std::size_t coarsen(const IndexRange& marked, Restored restored_element)
+  {
+    std::vector<Index> candidates, next;
+    auto add_parent = [&](Index e) {
+      if(e < elements_.size() && !is_free(e) && elements_[e].parent != none) next.push_back(elements_[e].parent);
+    };
+    for(Index e : marked) add_parent(e);
     std::size_t restored = 0;
-    for(bool changed = true; changed;) {
-      changed = false;
-      for(Index p = 0; p < elements_.size(); ++p) {
+    // In increasing index order, pass after pass, as a scan of every element would go.
+    while(!next.empty()) {
+      candidates.swap(next);
+      next.clear();
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      for(Index p : candidates) {
         if(!coarsenable(p)) continue;
         ring_.clear();
         gather_ring(p, ring_);
         if(!std::all_of(ring_.begin(), ring_.end(), [&](Index q) { return coarsenable(q); })) continue;
         const Index m = elements_[elements_[p].first_child].vertices[3];
-        for(Index q : ring_) restore(q);
+        for(Index q : ring_) {
+          restored_element(q, elements_[q].first_child);
+          restore(q);
+          if(elements_[q].mark < 0) add_parent(q);
+        }
         free_vertex(m);
         restored += ring_.size();
-        changed = true;
       }
     }
     return restored;

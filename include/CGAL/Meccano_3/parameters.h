@@ -39,6 +39,7 @@ namespace internal_np {
   X(sliding_sweeps)                                                                                   \
   X(repair_rounds)                                                                                    \
   X(max_work)                                                                                         \
+  X(cell_size)                                                                                        \
   X(parametrization_map)                                                                              \
   X(surface_map_output)                                                                               \
   X(visitor)                                                                                          \

@@ -18,6 +18,7 @@
 #include <CGAL/Meccano_3/refine_to_surface.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
 #include <CGAL/Meccano_3/untangle_globally.h>
+#include <CGAL/Meccano_3/internal/Meccano_volume.h>
 #include <CGAL/Meccano_3/internal/Unit_box.h>
 #include <CGAL/Meccano_3/volume_map.h>
 
@@ -107,15 +108,6 @@ struct Meccano_settings
   {
     return surface_error == Surface_error::GEOMETRIC ? geometric_margin * tolerance : tolerance;
   }
-};
-
-// The meccano mesh while it is built: the leaves of the nested mesh, their positions in the solid
-// and their points on the cube.
-struct Meccano_volume
-{
-  Nested_tetrahedral_mesh::Leaf_mesh leaves;
-  std::vector<Vec3> positions;
-  std::vector<Vec3> cube_points;
 };
 
 template <class K, class Visitor>
@@ -369,9 +361,9 @@ private:
         options.max_tetrahedra_reason = reason.str();
       }
       const auto& n = r.placement.cubes;
-      nested_ = Nested_tetrahedral_mesh({1., 1., 1.}, {n[0], n[1], n[2]});
-      r.refinement = refine_to_surface(nested_, map, options);
-      volume.leaves = nested_.leaf_mesh();
+      volume.nested = Nested_tetrahedral_mesh({1., 1., 1.}, {n[0], n[1], n[2]});
+      r.refinement = refine_to_surface(volume.nested, map, options);
+      volume.leaves = volume.nested.leaf_mesh();
     });
     r.levels = r.refinement.max_level;
     done(Meccano_stage::REFINEMENT);
@@ -541,49 +533,12 @@ private:
       if(!(dot(b - a, cross(c - a, d - a)) > 0)) marked.push_back(old.elements[t]);
     }
     result_->repaired_tetrahedra += marked.size();
-    // Where every nested vertex is now (positions and cube points move with the optimizer).
-    std::vector<Vec3> position(nested_.vertex_index_end()), cube(nested_.vertex_index_end());
-    std::vector<char> known(nested_.vertex_index_end(), 0);
-    for(std::size_t v = 0; v < old.points.size(); ++v) {
-      position[old.nested_vertex[v]] = volume.positions[v];
-      cube[old.nested_vertex[v]] = volume.cube_points[v];
-      known[old.nested_vertex[v]] = 1;
-    }
-    nested_.refine(marked);
-    Meccano_volume next;
-    next.leaves = nested_.leaf_mesh();
-    const auto parents = nested_.vertex_parents();
-    position.resize(nested_.vertex_index_end());
-    cube.resize(nested_.vertex_index_end());
-    known.resize(nested_.vertex_index_end(), 0);
-    // New vertices in creation order, so that their parents are placed first.
-    std::vector<Index> fresh;
-    for(Index v : next.leaves.nested_vertex)
-      if(!known[v]) fresh.push_back(v);
-    std::sort(fresh.begin(), fresh.end());
-    std::vector<std::uint8_t> face_of(nested_.vertex_index_end(), 0);
-    for(std::size_t v = 0; v < next.leaves.points.size(); ++v) face_of[next.leaves.nested_vertex[v]] = next.leaves.vertex_face[v];
-    for(Index v : fresh) {
-      // The midpoint of the parents' current cube points: bisecting a valid tetrahedron of the
-      // parametrization at its edge's midpoint keeps it valid.
-      const auto [a, b] = parents[v];
-      cube[v] = 0.5 * (cube[a] + cube[b]);
-      position[v] = face_of[v] ? map.to_surface(face_of[v], cube[v]) : 0.5 * (position[a] + position[b]);
-      known[v] = 1;
-    }
-    next.positions.resize(next.leaves.points.size());
-    next.cube_points.resize(next.leaves.points.size());
-    for(std::size_t v = 0; v < next.leaves.points.size(); ++v) {
-      next.positions[v] = position[next.leaves.nested_vertex[v]];
-      next.cube_points[v] = cube[next.leaves.nested_vertex[v]];
-    }
-    volume = std::move(next);
+    change_volume(volume, map, [&](Nested_tetrahedral_mesh& nested) { nested.refine(marked); });
   }
 
   const Meccano_settings& settings_;
   Visitor& visitor_;
   Meccano_result* result_ = nullptr;
-  Nested_tetrahedral_mesh nested_;
   double visit_budget_ = std::numeric_limits<double>::infinity(); // of the optimizer's runs
   double attempt_visits_ = 0;                                      // of the current meccano
   bool stopped_ = false;                                           // the caller asked to stop
