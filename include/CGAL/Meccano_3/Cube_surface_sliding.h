@@ -167,6 +167,10 @@ public:
     return true;
   }
 
+  /// Whether the boundary triangles around v are within the tolerance of the surface where they are
+  /// (the edges opposite v are not measured).
+  bool within_tolerance(std::uint32_t v) const { return close_to_surface(v, cube_[v], positions_[v], triangle_[v]); }
+
 private:
   // Are the boundary triangles around v, with v at cube point c and position x, within the tolerance
   // of the surface? The error is piecewise linear on the overlay of a triangle with the face's

@@ -187,6 +187,12 @@ public:
       result_.message = "the memory ran out (an allocation failed): raise the tolerance, or lower max_memory so that "
                         "the refinement stops before";
       return result_;
+    } catch(const std::length_error& e) {
+      // The nested mesh's limits (2^32 elements, level 255) or the cell size's bisections.
+      clear();
+      result_.status = Error_code::REFINEMENT_LIMIT_REACHED;
+      result_.message = e.what();
+      return result_;
     }
   }
 
@@ -495,7 +501,7 @@ private:
                          std::to_string(int(bytes_per_tetrahedron)) + " bytes each): raise the cell size or the limit";
         return;
       }
-      const std::vector<std::uint32_t> fresh = change([&](Nested_tetrahedral_mesh& nested) {
+      const std::vector<std::uint32_t> fresh = bisect([&](Nested_tetrahedral_mesh& nested) {
         for(const auto& [e, m] : marks) nested.set_mark(e, m);
         nested.refine_marked();
       });
@@ -513,6 +519,102 @@ private:
     return internal::change_volume(volume_, map_, f);
   }
 
+  // Bisects with `f`, as `change()` does, then the tetrahedra at a new boundary vertex whose boundary
+  // triangles leave the surface by more than the tolerance (a bisection's new triangles can, by up to
+  // twice the error of the old one), until none does. Returns the new vertices.
+  template <class F>
+  std::vector<std::uint32_t> bisect(F f)
+  {
+    const Nested_tetrahedral_mesh& nested = volume_.nested;
+    std::vector<Nested_index> made, round;
+    for(std::uint32_t v : change(f)) round.push_back(volume_.leaves.nested_vertex[v]);
+    made.insert(made.end(), round.begin(), round.end());
+    for(int k = 0; !round.empty(); ++k) {
+      // The vertices found off the surface are measured again with the new ones: an edge of theirs
+      // that is not the refinement edge of the tetrahedra bisected stays as it was.
+      std::vector<Nested_index> far_vertices;
+      const std::vector<Nested_index> far = off_surface(round, far_vertices);
+      if(far.empty()) break;
+      if(k == max_tolerance_rounds)
+        throw std::length_error("the new boundary triangles are still off the surface after " +
+                                std::to_string(max_tolerance_rounds) + " bisections");
+      round = far_vertices;
+      for(std::uint32_t v : change([&](Nested_tetrahedral_mesh& n) { n.refine(far); })) {
+        round.push_back(volume_.leaves.nested_vertex[v]);
+        made.push_back(round.back());
+      }
+    }
+    std::vector<Index> leaf(nested.vertex_index_end(), Index(-1));
+    for(Index v = 0; v < volume_.leaves.nested_vertex.size(); ++v) leaf[volume_.leaves.nested_vertex[v]] = v;
+    std::vector<std::uint32_t> fresh;
+    for(Nested_index x : made)
+      if(leaf[x] != Index(-1)) fresh.push_back(leaf[x]);
+    std::sort(fresh.begin(), fresh.end());
+    return fresh;
+  }
+
+  // The leaves with a boundary face at one of the `vertices` (of the nested mesh) whose boundary
+  // triangles are farther from the surface than the tolerance; those vertices go to `far_vertices`.
+  std::vector<Nested_index> off_surface(const std::vector<Nested_index>& vertices, std::vector<Nested_index>& far_vertices) const
+  {
+    using Sliding = Cube_surface_sliding<CGAL::Exact_predicates_inexact_constructions_kernel>;
+    const auto& leaves = volume_.leaves;
+    const std::size_t n = leaves.points.size();
+    std::vector<Index> leaf(volume_.nested.vertex_index_end(), Index(-1));
+    for(Index v = 0; v < n; ++v) leaf[leaves.nested_vertex[v]] = v;
+    std::vector<char> measured(n, 0);
+    bool any = false;
+    for(Nested_index x : vertices)
+      if(leaf[x] != Index(-1) && leaves.vertex_face[leaf[x]] != 0) any = measured[leaf[x]] = 1;
+    if(!any) return {};
+    // The boundary triangles around them, as a mesh of their own.
+    std::vector<Index> local(n, Index(-1)), global;
+    auto local_index = [&](Index w) {
+      if(local[w] == Index(-1)) {
+        local[w] = Index(global.size());
+        global.push_back(w);
+      }
+      return local[w];
+    };
+    std::vector<std::array<Index, 3>> triangles;
+    std::vector<std::uint8_t> patches;
+    for(std::size_t b = 0; b < leaves.boundary_triangles.size(); ++b) {
+      const auto& tri = leaves.boundary_triangles[b];
+      if(!measured[tri[0]] && !measured[tri[1]] && !measured[tri[2]]) continue;
+      triangles.push_back({local_index(tri[0]), local_index(tri[1]), local_index(tri[2])});
+      patches.push_back(leaves.boundary_patches[b]);
+    }
+    std::vector<Vec3> points(global.size()), cube(global.size());
+    std::vector<std::uint8_t> face(global.size());
+    for(std::size_t i = 0; i < global.size(); ++i) {
+      points[i] = volume_.positions[global[i]];
+      cube[i] = volume_.cube_points[global[i]];
+      face[i] = leaves.vertex_face[global[i]];
+    }
+    const std::vector<std::array<Index, 4>> no_tetrahedra;
+    const Sliding sliding(map_, cube, face, no_tetrahedra, points, triangles, patches, sliding_tolerance_, surface_error_);
+    std::vector<char> far(n, 0);
+    any = false;
+    for(std::size_t i = 0; i < global.size(); ++i)
+      if(measured[global[i]] && !sliding.within_tolerance(Index(i))) {
+        any = far[global[i]] = 1;
+        far_vertices.push_back(leaves.nested_vertex[global[i]]);
+      }
+    if(!any) return {};
+    std::vector<Nested_index> elements;
+    for(std::size_t t = 0; t < leaves.tetrahedra.size(); ++t) {
+      const auto& q = leaves.tetrahedra[t];
+      int on_boundary = 0;
+      bool at_far = false;
+      for(Index v : q) {
+        on_boundary += leaves.vertex_face[v] != 0;
+        at_far = at_far || far[v];
+      }
+      if(at_far && on_boundary >= 3) elements.push_back(leaves.elements[t]);
+    }
+    return elements;
+  }
+
   void refine_cells(const std::vector<Index>& cells, Adaptation_report& report)
   {
     std::vector<Nested_index> elements;
@@ -525,7 +627,7 @@ private:
     const Nested_index end = Nested_index(nested.element_index_end());
     std::vector<char> was_free(end, 0);
     for(Nested_index e = 0; e < end; ++e) was_free[e] = nested.is_free(e);
-    const std::vector<std::uint32_t> fresh = change([&](Nested_tetrahedral_mesh& n) { n.refine(elements); });
+    const std::vector<std::uint32_t> fresh = bisect([&](Nested_tetrahedral_mesh& n) { n.refine(elements); });
     generation_.resize(nested.element_index_end(), 0);
     for(Nested_index e = 0; e < nested.element_index_end(); ++e)
       if(e >= end || (was_free[e] && !nested.is_free(e))) generation_[e] = g;
@@ -733,6 +835,8 @@ private:
   // How far the local optimization's region may grow around the new vertices, and its sweeps.
   static constexpr int region_rings = 3;
   static constexpr int local_sweeps = 30;
+  // Rounds of bisecting new boundary triangles still off the surface (each halves them every three).
+  static constexpr int max_tolerance_rounds = 60;
   static constexpr double quality_power = 6.; // of the last sweeps, as in the mesher's
 
   Meccano_result result_;
