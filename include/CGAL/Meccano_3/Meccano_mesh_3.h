@@ -568,37 +568,15 @@ private:
       if(leaf[x] != Index(-1) && leaves.vertex_face[leaf[x]] != 0) any = measured[leaf[x]] = 1;
     if(!any) return {};
     // The boundary triangles around them, as a mesh of their own.
-    std::vector<Index> local(n, Index(-1)), global;
-    auto local_index = [&](Index w) {
-      if(local[w] == Index(-1)) {
-        local[w] = Index(global.size());
-        global.push_back(w);
-      }
-      return local[w];
-    };
-    std::vector<std::array<Index, 3>> triangles;
-    std::vector<std::uint8_t> patches;
-    for(std::size_t b = 0; b < leaves.boundary_triangles.size(); ++b) {
-      const auto& tri = leaves.boundary_triangles[b];
-      if(!measured[tri[0]] && !measured[tri[1]] && !measured[tri[2]]) continue;
-      triangles.push_back({local_index(tri[0]), local_index(tri[1]), local_index(tri[2])});
-      patches.push_back(leaves.boundary_patches[b]);
-    }
-    std::vector<Vec3> points(global.size()), cube(global.size());
-    std::vector<std::uint8_t> face(global.size());
-    for(std::size_t i = 0; i < global.size(); ++i) {
-      points[i] = volume_.positions[global[i]];
-      cube[i] = volume_.cube_points[global[i]];
-      face[i] = leaves.vertex_face[global[i]];
-    }
-    const std::vector<std::array<Index, 4>> no_tetrahedra;
-    const Sliding sliding(map_, cube, face, no_tetrahedra, points, triangles, patches, sliding_tolerance_, surface_error_);
+    Sub_mesh sub = sub_mesh(measured, nullptr);
+    const Sliding sliding(map_, sub.cube, sub.face, sub.tetrahedra, sub.points, sub.triangles, sub.patches,
+                          sliding_tolerance_, surface_error_);
     std::vector<char> far(n, 0);
     any = false;
-    for(std::size_t i = 0; i < global.size(); ++i)
-      if(measured[global[i]] && !sliding.within_tolerance(Index(i))) {
-        any = far[global[i]] = 1;
-        far_vertices.push_back(leaves.nested_vertex[global[i]]);
+    for(std::size_t i = 0; i < sub.global.size(); ++i)
+      if(measured[sub.global[i]] && !sliding.within_tolerance(Index(i))) {
+        any = far[sub.global[i]] = 1;
+        far_vertices.push_back(leaves.nested_vertex[sub.global[i]]);
       }
     if(!any) return {};
     std::vector<Nested_index> elements;
@@ -731,6 +709,57 @@ private:
     return internal::dot(p[q[1]] - p[q[0]], internal::cross(p[q[2]] - p[q[0]], p[q[3]] - p[q[0]])) > 0;
   }
 
+  // A piece of the mesh in indices of its own (`global` gives the mesh's): the stars of the `marked`
+  // vertices when `stars` is given, and the boundary triangles at them, with their vertices' positions,
+  // cube points and cube faces.
+  struct Sub_mesh
+  {
+    std::vector<Index> global;
+    std::vector<std::array<Index, 4>> tetrahedra;
+    std::vector<std::array<Index, 3>> triangles;
+    std::vector<std::uint8_t> patches, face;
+    std::vector<Vec3> points, cube;
+  };
+  Sub_mesh sub_mesh(const std::vector<char>& marked, const internal::Vertex_stars* stars) const
+  {
+    const auto& leaves = volume_.leaves;
+    const std::size_t n = leaves.points.size();
+    Sub_mesh sub;
+    std::vector<Index> local(n, Index(-1));
+    auto local_index = [&](Index w) {
+      if(local[w] == Index(-1)) {
+        local[w] = Index(sub.global.size());
+        sub.global.push_back(w);
+      }
+      return local[w];
+    };
+    if(stars) {
+      std::vector<char> taken(leaves.tetrahedra.size(), 0);
+      for(std::uint32_t v = 0; v < n; ++v)
+        if(marked[v])
+          for(std::size_t s = stars->begin[v]; s < stars->begin[v + 1]; ++s) {
+            const Index t = stars->star[s];
+            if(taken[t]) continue;
+            taken[t] = 1;
+            std::array<Index, 4> q;
+            for(int i = 0; i < 4; ++i) q[i] = local_index(leaves.tetrahedra[t][i]);
+            sub.tetrahedra.push_back(q);
+          }
+    }
+    for(std::size_t b = 0; b < leaves.boundary_triangles.size(); ++b) {
+      const auto& tri = leaves.boundary_triangles[b];
+      if(!marked[tri[0]] && !marked[tri[1]] && !marked[tri[2]]) continue;
+      sub.triangles.push_back({local_index(tri[0]), local_index(tri[1]), local_index(tri[2])});
+      sub.patches.push_back(leaves.boundary_patches[b]);
+    }
+    for(Index w : sub.global) {
+      sub.points.push_back(volume_.positions[w]);
+      sub.cube.push_back(volume_.cube_points[w]);
+      sub.face.push_back(leaves.vertex_face[w]);
+    }
+    return sub;
+  }
+
   // Untangles and smooths the vertices `seeds`, inner ones free and boundary ones sliding on the
   // surface, the rest of the mesh fixed, on the sub-mesh of their stars; the vertices around them may
   // move too, a ring more each time, while tetrahedra stay inverted. `record` receives where
@@ -752,46 +781,16 @@ private:
     std::size_t inverted = 0;
     for(int ring = 0; ring <= region_rings; ++ring) {
       // The sub-mesh: the stars of the movable vertices, and the boundary triangles around them.
-      std::vector<Index> local(n, Index(-1)), global;
-      auto local_index = [&](Index w) {
-        if(local[w] == Index(-1)) {
-          local[w] = Index(global.size());
-          global.push_back(w);
-        }
-        return local[w];
-      };
-      std::vector<std::array<Index, 4>> sub;
-      std::vector<char> taken(tets.size(), 0);
-      for(std::uint32_t v = 0; v < n; ++v)
-        if(movable[v])
-          for(std::size_t s = stars.begin[v]; s < stars.begin[v + 1]; ++s) {
-            const Index t = stars.star[s];
-            if(taken[t]) continue;
-            taken[t] = 1;
-            std::array<Index, 4> q;
-            for(int i = 0; i < 4; ++i) q[i] = local_index(tets[t][i]);
-            sub.push_back(q);
-          }
-      std::vector<std::array<Index, 3>> triangles;
-      std::vector<std::uint8_t> patches;
-      for(std::size_t b = 0; b < leaves.boundary_triangles.size(); ++b) {
-        const auto& tri = leaves.boundary_triangles[b];
-        if(!movable[tri[0]] && !movable[tri[1]] && !movable[tri[2]]) continue;
-        triangles.push_back({local_index(tri[0]), local_index(tri[1]), local_index(tri[2])});
-        patches.push_back(leaves.boundary_patches[b]);
-      }
-      std::vector<Vec3> points(global.size()), cube(global.size());
-      std::vector<std::uint8_t> face(global.size());
-      for(std::size_t i = 0; i < global.size(); ++i) {
-        points[i] = volume_.positions[global[i]];
-        cube[i] = volume_.cube_points[global[i]];
-        face[i] = leaves.vertex_face[global[i]];
-      }
-      Sliding sliding(map_, cube, face, sub, points, triangles, patches, sliding_tolerance_, surface_error_);
+      Sub_mesh sub = sub_mesh(movable, &stars);
+      const std::vector<Index>& global = sub.global;
+      std::vector<Vec3>& points = sub.points;
+      std::vector<Vec3>& cube = sub.cube;
+      Sliding sliding(map_, cube, sub.face, sub.tetrahedra, points, sub.triangles, sub.patches, sliding_tolerance_,
+                      surface_error_);
       std::vector<Vertex_freedom> freedom = sliding.freedom();
       std::size_t moving = 0;
       for(std::size_t i = 0; i < global.size(); ++i) {
-        if(!movable[global[i]] || (!boundary_sliding_ && face[i] != 0)) freedom[i] = Vertex_freedom::FIXED;
+        if(!movable[global[i]] || (!boundary_sliding_ && sub.face[i] != 0)) freedom[i] = Vertex_freedom::FIXED;
         moving += freedom[i] != Vertex_freedom::FIXED;
       }
       // One sweep over every movable vertex, then over those of the worst tetrahedra; last, sweeps with
@@ -800,10 +799,10 @@ private:
       options.max_sweeps = local_sweeps;
       options.full_sweeps = 1;
       options.newton_steps = 2;
-      Untangling_report u = untangle_and_smooth(points, sub, freedom, options, &sliding);
+      Untangling_report u = untangle_and_smooth(points, sub.tetrahedra, freedom, options, &sliding);
       options.full_sweeps = 0;
       options.power = quality_power;
-      u = untangle_and_smooth(points, sub, freedom, options, &sliding);
+      u = untangle_and_smooth(points, sub.tetrahedra, freedom, options, &sliding);
       if(report) {
         report->optimized_vertices = moving;
         report->min_quality_after = u.min_quality_after;
