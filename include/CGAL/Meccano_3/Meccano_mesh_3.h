@@ -484,7 +484,9 @@ private:
                            " (max_level): raise the cell size or max_level";
           return;
         }
-        const int m = std::min(settings.max_level - level(t), std::max(1, int(std::floor(3. * std::log2(longest / h)))));
+        // (bounded before the conversion: a size near the smallest double makes the ratio infinite)
+        const double wanted = std::min(3. * std::log2(longest / h), double(settings.max_level));
+        const int m = std::min(settings.max_level - level(t), std::max(1, int(std::floor(wanted))));
         marks.emplace_back(element(t), m);
         // Each bisection doubles the tetrahedron at least (more with those conformity needs).
         growth += std::ldexp(1., std::min(m, 60));
