@@ -414,7 +414,10 @@ private:
     boundary_sliding_ = settings.boundary_sliding;
     sliding_tolerance_ = settings.internal_tolerance(result.tolerance);
     surface_error_ = settings.surface_error;
-    if(result.status == Error_code::SUCCESS && cell_size) refine_to_size(cell_size, settings, result);
+    if(result.status == Error_code::SUCCESS && cell_size) {
+      refine_to_size(cell_size, settings, result);
+      for(Nested_index e : volume_.leaves.elements) result.levels = std::max(result.levels, int(volume_.nested.element(e).level));
+    }
     result.tolerance = unit_.from_unit(result.tolerance);
     result.bounding_box_diagonal = unit_.from_unit(result.bounding_box_diagonal);
     result.refinement.max_error = unit_.from_unit(result.refinement.max_error);
