@@ -9,10 +9,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# CGAL headers are heavy: reuse compiled objects across clean builds when ccache is there.
+# CGAL headers are heavy: reuse compiled objects across clean builds when ccache is there, also
+# those of a clone at another path (paths under the source folder are hashed relative to it).
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER env "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}" "${CCACHE_PROGRAM}")
 endif()
 
 # A build with AddressSanitizer and UndefinedBehaviorSanitizer for the tests (CI runs one, with

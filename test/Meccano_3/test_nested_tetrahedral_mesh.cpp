@@ -167,6 +167,52 @@ TEST(NestedMesh, CoarseningRestoresTheEarlierMeshExactly)
   EXPECT_EQ(leaf_shapes(m), shapes);
 }
 
+void expect_same_leaf_mesh(const Mesh::Leaf_mesh& a, const Mesh::Leaf_mesh& b, int round)
+{
+  EXPECT_EQ(a.points, b.points) << "round " << round;
+  EXPECT_EQ(a.tetrahedra, b.tetrahedra) << "round " << round;
+  EXPECT_EQ(a.boundary_triangles, b.boundary_triangles) << "round " << round;
+  EXPECT_EQ(a.boundary_patches, b.boundary_patches) << "round " << round;
+  EXPECT_EQ(a.boundary_elements, b.boundary_elements) << "round " << round;
+  EXPECT_EQ(a.vertex_face, b.vertex_face) << "round " << round;
+  EXPECT_EQ(a.nested_vertex, b.nested_vertex) << "round " << round;
+  EXPECT_EQ(a.elements, b.elements) << "round " << round;
+}
+
+// The leaf mesh brought up to date after refinements, coarsenings (which free slots) and both at
+// once (which make freed slots again) is the one built anew, array for array.
+TEST(NestedMesh, UpdatedLeafMeshIsTheLeafMesh)
+{
+  Mesh m({2., 1., 1.}, {2, 1, 1});
+  m.refine_uniformly(4);
+  Mesh::Leaf_mesh leaves = m.leaf_mesh();
+  std::mt19937 random(5);
+  std::size_t remade = 0;
+  for(int round = 0; round < 30; ++round) {
+    std::vector<Index> all;
+    m.for_each_leaf([&](Index e) { all.push_back(e); });
+    m.record_changes();
+    const int kind = round % 3; // refine, coarsen, coarsen then refine
+    if(kind != 0) {
+      for(Index e : all)
+        if(m.element(e).level > 4 && random() % 2 == 0) m.set_mark(e, -1);
+      m.coarsen_marked();
+      m.for_each_leaf([&](Index e) { m.set_mark(e, 0); });
+    }
+    if(kind != 1) {
+      all.clear();
+      m.for_each_leaf([&](Index e) { all.push_back(e); });
+      for(int k = 0; k < 20; ++k) m.set_mark(all[random() % all.size()], 1 + int(random() % 3));
+      m.refine_marked();
+    }
+    if(kind == 2)
+      for(const auto& x : m.recorded_vertices()) remade += !std::count(leaves.nested_vertex.begin(), leaves.nested_vertex.end(), x.vertex) ? 0 : 1;
+    m.update_leaf_mesh(leaves);
+    expect_same_leaf_mesh(leaves, m.leaf_mesh(), round);
+  }
+  EXPECT_GT(remade, 0u) << "no freed vertex slot was made again: the test misses that case";
+}
+
 TEST(NestedMesh, CoarseningNeedsTheWholeRing)
 {
   Mesh m;

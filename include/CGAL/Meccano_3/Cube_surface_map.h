@@ -129,12 +129,14 @@ public:
   /// @}
 
   /// The surface point of the cube point `c` (on face `face` of [0,1]^3). `hint`, a triangle near
-  /// `c` (from an earlier `locate()`), makes the query a short walk.
-  Point to_surface(int face, const Point& c, Index hint = none) const
+  /// `c` (from an earlier `locate()`), makes the query a short walk; `triangle`, if given, receives
+  /// the triangle of `c`.
+  Point to_surface(int face, const Point& c, Index hint = none, Index* triangle = nullptr) const
   {
     using namespace internal;
     std::array<double, 3> bary;
     const Index t = locate(face, c, bary, hint);
+    if(triangle) *triangle = t;
     const auto& v = triangles_[t];
     return bary[0] * points_[v[0]] + bary[1] * points_[v[1]] + bary[2] * points_[v[2]];
   }

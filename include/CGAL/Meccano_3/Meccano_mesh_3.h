@@ -15,7 +15,6 @@
 #include <CGAL/Meccano_3/internal/Meccano_mesher.h>
 #include <CGAL/Meccano_3/internal/Meccano_volume.h>
 #include <CGAL/Meccano_3/internal/Unit_box.h>
-#include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/parameters.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 
@@ -573,7 +572,7 @@ private:
       if(leaf[x] != Index(-1) && leaves.vertex_face[leaf[x]] != 0) any = measured[leaf[x]] = 1;
     if(!any) return {};
     // The boundary triangles around them, as a mesh of their own.
-    Sub_mesh sub = sub_mesh(measured, nullptr);
+    Sub_mesh sub = sub_mesh(measured, false);
     const Sliding sliding(map_, sub.cube, sub.face, sub.tetrahedra, sub.points, sub.triangles, sub.patches,
                           sliding_tolerance_, surface_error_);
     std::vector<char> far(n, 0);
@@ -714,9 +713,31 @@ private:
     return internal::dot(p[q[1]] - p[q[0]], internal::cross(p[q[2]] - p[q[0]], p[q[3]] - p[q[0]])) > 0;
   }
 
-  // A piece of the mesh in indices of its own (`global` gives the mesh's): the stars of the `marked`
-  // vertices when `stars` is given, and the boundary triangles at them, with their vertices' positions,
-  // cube points and cube faces.
+  // The tetrahedra with a vertex among `marked`, in increasing order (one pass over the mesh costs
+  // less than its vertex stars would).
+  std::vector<Index> tetrahedra_at(const std::vector<char>& marked) const
+  {
+    std::vector<Index> at;
+    const auto& tets = volume_.leaves.tetrahedra;
+    for(Index t = 0; t < tets.size(); ++t) {
+      const auto& q = tets[t];
+      if(marked[q[0]] | marked[q[1]] | marked[q[2]] | marked[q[3]]) at.push_back(t);
+    }
+    return at;
+  }
+
+  // The vertices of the tetrahedra at the `marked` vertices.
+  std::vector<char> grown(const std::vector<char>& marked) const
+  {
+    std::vector<char> around = marked;
+    for(Index t : tetrahedra_at(marked))
+      for(Index w : volume_.leaves.tetrahedra[t]) around[w] = 1;
+    return around;
+  }
+
+  // A piece of the mesh in indices of its own (`global` gives the mesh's): the tetrahedra at the
+  // `marked` vertices when `with_tetrahedra`, and the boundary triangles at them, with their vertices'
+  // positions, cube points and cube faces.
   struct Sub_mesh
   {
     std::vector<Index> global;
@@ -725,7 +746,7 @@ private:
     std::vector<std::uint8_t> patches, face;
     std::vector<Vec3> points, cube;
   };
-  Sub_mesh sub_mesh(const std::vector<char>& marked, const internal::Vertex_stars* stars) const
+  Sub_mesh sub_mesh(const std::vector<char>& marked, bool with_tetrahedra) const
   {
     const auto& leaves = volume_.leaves;
     const std::size_t n = leaves.points.size();
@@ -738,19 +759,12 @@ private:
       }
       return local[w];
     };
-    if(stars) {
-      std::vector<char> taken(leaves.tetrahedra.size(), 0);
-      for(std::uint32_t v = 0; v < n; ++v)
-        if(marked[v])
-          for(std::size_t s = stars->begin[v]; s < stars->begin[v + 1]; ++s) {
-            const Index t = stars->star[s];
-            if(taken[t]) continue;
-            taken[t] = 1;
-            std::array<Index, 4> q;
-            for(int i = 0; i < 4; ++i) q[i] = local_index(leaves.tetrahedra[t][i]);
-            sub.tetrahedra.push_back(q);
-          }
-    }
+    if(with_tetrahedra)
+      for(Index t : tetrahedra_at(marked)) {
+        std::array<Index, 4> q;
+        for(int i = 0; i < 4; ++i) q[i] = local_index(leaves.tetrahedra[t][i]);
+        sub.tetrahedra.push_back(q);
+      }
     for(std::size_t b = 0; b < leaves.boundary_triangles.size(); ++b) {
       const auto& tri = leaves.boundary_triangles[b];
       if(!marked[tri[0]] && !marked[tri[1]] && !marked[tri[2]]) continue;
@@ -774,19 +788,16 @@ private:
   {
     using Sliding = Cube_surface_sliding<CGAL::Exact_predicates_inexact_constructions_kernel>;
     const auto& leaves = volume_.leaves;
-    const auto& tets = leaves.tetrahedra;
     const std::size_t n = volume_.positions.size();
     if(report) report->min_quality_after = 1.;
     if(seeds.empty()) return 0;
-    const internal::Vertex_stars stars(n, tets);
     std::vector<char> movable(n, 0), recorded(n, 0);
-    for(std::uint32_t v : seeds)
-      for(std::size_t s = stars.begin[v]; s < stars.begin[v + 1]; ++s)
-        for(Index w : tets[stars.star[s]]) movable[w] = 1;
+    for(std::uint32_t v : seeds) movable[v] = 1;
+    movable = grown(movable);
     std::size_t inverted = 0;
     for(int ring = 0; ring <= region_rings; ++ring) {
       // The sub-mesh: the stars of the movable vertices, and the boundary triangles around them.
-      Sub_mesh sub = sub_mesh(movable, &stars);
+      Sub_mesh sub = sub_mesh(movable, true);
       const std::vector<Index>& global = sub.global;
       std::vector<Vec3>& points = sub.points;
       std::vector<Vec3>& cube = sub.cube;
@@ -798,12 +809,14 @@ private:
         if(!movable[global[i]] || (!boundary_sliding_ && sub.face[i] != 0)) freedom[i] = Vertex_freedom::FIXED;
         moving += freedom[i] != Vertex_freedom::FIXED;
       }
-      // One sweep over every movable vertex, then over those of the worst tetrahedra; last, sweeps with
-      // a high power p raise the minimum quality.
+      // One sweep over every movable inner vertex (a Newton step each), then over the vertices of the
+      // worst tetrahedra, the boundary ones included; last, sweeps with a high power p raise the
+      // minimum quality.
       Untangling_options options;
       options.max_sweeps = local_sweeps;
       options.full_sweeps = 1;
-      options.newton_steps = 2;
+      options.full_sweeps_slide = false;
+      options.newton_steps = 1;
       Untangling_report u = untangle_and_smooth(points, sub.tetrahedra, freedom, options, &sliding);
       options.full_sweeps = 0;
       options.power = quality_power;
@@ -825,13 +838,7 @@ private:
       }
       inverted = u.inverted_after;
       if(inverted == 0) return 0;
-      // One more ring of vertices may move.
-      std::vector<char> grown = movable;
-      for(std::uint32_t v = 0; v < n; ++v)
-        if(movable[v])
-          for(std::size_t s = stars.begin[v]; s < stars.begin[v + 1]; ++s)
-            for(Index w : tets[stars.star[s]]) grown[w] = 1;
-      movable.swap(grown);
+      movable = grown(movable); // one more ring of vertices may move
     }
     return inverted;
   }

@@ -154,6 +154,7 @@ public:
     std::vector<std::array<Index, 4>> tetrahedra;        ///< positively oriented, in leaf index order
     std::vector<std::array<Index, 3>> boundary_triangles; ///< outward
     std::vector<std::uint8_t> boundary_patches;          ///< cube face id of each boundary triangle
+    std::vector<Index> boundary_elements;                ///< the leaf of each boundary triangle
     std::vector<std::uint8_t> vertex_face;               ///< a cube face id the vertex lies on, 0 inside
     std::vector<Index> nested_vertex;                    ///< the vertex's index in the nested mesh
     std::vector<Index> elements;                         ///< the leaf of each tetrahedron
@@ -176,27 +177,97 @@ public:
         m.points.push_back(points_[v]);
         m.nested_vertex.push_back(v);
       }
-    m.vertex_face.assign(m.points.size(), 0);
-    // Faces of a positively oriented (v0, v1, v2, v3) opposite each vertex, normals outward.
-    static const int face_vertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-    for_each_leaf([&](Index e) {
-      const std::array<Index, 4> v = positively_oriented(e);
-      m.tetrahedra.push_back({index[v[0]], index[v[1]], index[v[2]], index[v[3]]});
-      m.elements.push_back(e);
-      for(int j = 0; j < 4; ++j) {
-        // The local face of the stored order opposite v[j]: v[2] and v[3] swap when negative.
-        const int stored = (elements_[e].flags & negative_flag) && j >= 2 ? 5 - j : j;
-        const int id = boundary_face_id(e, stored);
-        if(id == 0) continue;
-        std::array<Index, 3> t;
-        for(int k = 0; k < 3; ++k) t[k] = index[v[face_vertex[j][k]]];
-        m.boundary_triangles.push_back(t);
-        m.boundary_patches.push_back(static_cast<std::uint8_t>(id));
-        for(Index x : t)
-          if(m.vertex_face[x] == 0) m.vertex_face[x] = static_cast<std::uint8_t>(id);
-      }
-    });
+    for_each_leaf([&](Index e) { add_leaf(e, index, m); });
+    set_vertex_faces(m);
     return m;
+  }
+
+  /// A vertex made by a bisection, with the ends of the edge it halves.
+  struct Made_vertex
+  {
+    Index vertex, a, b;
+  };
+  /// Starts recording the leaves and vertices that the next refinements and coarsenings make, for
+  /// `update_leaf_mesh()`, and forgets those recorded before.
+  void record_changes()
+  {
+    recording_ = true;
+    made_leaves_.clear();
+    unmade_leaves_.clear();
+    made_vertices_.clear();
+  }
+  /// The vertices made since `record_changes()`, in the order they were made (a slot freed and
+  /// made again appears twice).
+  const std::vector<Made_vertex>& recorded_vertices() const { return made_vertices_; }
+  /// Brings `m`, the leaf mesh of this mesh when `record_changes()` was called, up to date: it
+  /// becomes what `leaf_mesh()` gives, at a cost of a pass over its arrays and a byte per element,
+  /// besides the work on the leaves made since. Stops recording.
+  void update_leaf_mesh(Leaf_mesh& m)
+  {
+    recording_ = false;
+    // Per element: 1 if it left the leaves (bisected, freed, or made again), 2 if it is a new leaf.
+    std::vector<std::uint8_t> state(elements_.size(), 0);
+    for(Index e : unmade_leaves_) state[e] = 1;
+    for(Index e : made_leaves_)
+      if(is_leaf(e)) state[e] = 2;
+    std::vector<Index> made;
+    for(Index e = 0; e < state.size(); ++e)
+      if(state[e] == 2) made.push_back(e);
+    // The vertices: those kept (a slot made again is new) merged with the new ones, by nested index.
+    std::vector<char> remade(points_.size(), 0);
+    std::vector<Index> added;
+    for(const Made_vertex& x : made_vertices_) {
+      remade[x.vertex] = 1;
+      if(is_vertex(x.vertex)) added.push_back(x.vertex);
+    }
+    std::sort(added.begin(), added.end());
+    added.erase(std::unique(added.begin(), added.end()), added.end());
+    std::vector<Index> index(points_.size(), none);
+    Leaf_mesh n;
+    n.nested_vertex.reserve(live_vertices_);
+    std::vector<Index> renumbered(m.nested_vertex.size(), none);
+    std::size_t j = 0;
+    auto add_vertex = [&](Index v) {
+      index[v] = static_cast<Index>(n.nested_vertex.size());
+      n.nested_vertex.push_back(v);
+    };
+    for(std::size_t i = 0; i < m.nested_vertex.size(); ++i) {
+      const Index v = m.nested_vertex[i];
+      if(!is_vertex(v) || remade[v]) continue;
+      while(j < added.size() && added[j] < v) add_vertex(added[j++]);
+      add_vertex(v);
+      renumbered[i] = index[v];
+    }
+    while(j < added.size()) add_vertex(added[j++]);
+    n.points.reserve(n.nested_vertex.size());
+    for(Index v : n.nested_vertex) n.points.push_back(points_[v]);
+    // The leaves: those kept, renumbered, merged with the new ones, by element index.
+    n.tetrahedra.reserve(leaves_);
+    n.elements.reserve(leaves_);
+    std::size_t next = 0, triangle = 0;
+    n.boundary_triangles.reserve(m.boundary_triangles.size() + made.size());
+    n.boundary_patches.reserve(m.boundary_triangles.size() + made.size());
+    n.boundary_elements.reserve(m.boundary_triangles.size() + made.size());
+    for(std::size_t t = 0; t < m.elements.size(); ++t) {
+      const Index e = m.elements[t];
+      while(next < made.size() && made[next] < e) add_leaf(made[next++], index, n);
+      for(; triangle < m.boundary_elements.size() && m.boundary_elements[triangle] < e; ++triangle) {}
+      if(state[e] != 0) continue; // gone, or made again (then added as new)
+      const auto& q = m.tetrahedra[t];
+      n.tetrahedra.push_back({renumbered[q[0]], renumbered[q[1]], renumbered[q[2]], renumbered[q[3]]});
+      n.elements.push_back(e);
+      for(; triangle < m.boundary_elements.size() && m.boundary_elements[triangle] == e; ++triangle) {
+        const auto& b = m.boundary_triangles[triangle];
+        n.boundary_triangles.push_back({renumbered[b[0]], renumbered[b[1]], renumbered[b[2]]});
+        n.boundary_patches.push_back(m.boundary_patches[triangle]);
+        n.boundary_elements.push_back(e);
+      }
+    }
+    while(next < made.size()) add_leaf(made[next++], index, n);
+    set_vertex_faces(n);
+    m = std::move(n);
+    made_leaves_.clear();
+    unmade_leaves_.clear();
   }
   /// The refinement edge whose bisection created each vertex ({none, none} for the box's corners
   /// and for free slots): the nested structure in the vertices.
@@ -311,14 +382,44 @@ public:
   std::size_t memory_bytes() const
   {
     return elements_.capacity() * sizeof(Element) + points_.capacity() * sizeof(Point) +
-           (free_pairs_.capacity() + free_vertices_.capacity() + worklist_.capacity() + ring_.capacity()) *
-             sizeof(Index) +
+           (free_pairs_.capacity() + free_vertices_.capacity() + worklist_.capacity() + ring_.capacity() +
+            made_leaves_.capacity() + unmade_leaves_.capacity()) * sizeof(Index) + made_vertices_.capacity() * sizeof(Made_vertex) +
            vertex_free_.capacity() / 8;
   }
   /// @}
 
 private:
   static constexpr std::uint8_t negative_flag = 1, free_flag = 2;
+
+  // Appends leaf e to `m`: its tetrahedron and its boundary triangles, vertices numbered by `index`.
+  void add_leaf(Index e, const std::vector<Index>& index, Leaf_mesh& m) const
+  {
+    // Faces of a positively oriented (v0, v1, v2, v3) opposite each vertex, normals outward.
+    static const int face_vertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    const std::array<Index, 4> v = positively_oriented(e);
+    m.tetrahedra.push_back({index[v[0]], index[v[1]], index[v[2]], index[v[3]]});
+    m.elements.push_back(e);
+    for(int j = 0; j < 4; ++j) {
+      // The local face of the stored order opposite v[j]: v[2] and v[3] swap when negative.
+      const int stored = (elements_[e].flags & negative_flag) && j >= 2 ? 5 - j : j;
+      const int id = boundary_face_id(e, stored);
+      if(id == 0) continue;
+      std::array<Index, 3> t;
+      for(int k = 0; k < 3; ++k) t[k] = index[v[face_vertex[j][k]]];
+      m.boundary_triangles.push_back(t);
+      m.boundary_patches.push_back(static_cast<std::uint8_t>(id));
+      m.boundary_elements.push_back(e);
+    }
+  }
+
+  // Each vertex's cube face: that of the first boundary triangle at it.
+  static void set_vertex_faces(Leaf_mesh& m)
+  {
+    m.vertex_face.assign(m.points.size(), 0);
+    for(std::size_t t = 0; t < m.boundary_triangles.size(); ++t)
+      for(Index x : m.boundary_triangles[t])
+        if(m.vertex_face[x] == 0) m.vertex_face[x] = m.boundary_patches[t];
+  }
 
   std::size_t process_worklist()
   {
@@ -466,6 +567,7 @@ private:
     const Element& first = elements_[ring_[start]];
     const Point &pa = points_[first.vertices[0]], &pb = points_[first.vertices[1]];
     const Index m = new_vertex({(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2});
+    if(recording_) made_vertices_.push_back({m, first.vertices[0], first.vertices[1]});
     for(std::size_t i = start; i < ring_.size(); ++i) {
       const Index x = ring_[i];
       const Index c = new_pair(); // may reallocate: take references afterwards
@@ -489,6 +591,11 @@ private:
         ch->mark = mark;
       }
       p.mark = 0;
+      if(recording_) {
+        unmade_leaves_.push_back(x);
+        made_leaves_.push_back(c);
+        made_leaves_.push_back(c + 1);
+      }
       if(mark > 0) {
         worklist_.push_back(c + 1);
         worklist_.push_back(c);
@@ -550,6 +657,11 @@ private:
     p.first_child = none;
     elements_[c0].flags = elements_[c1].flags = free_flag;
     free_pairs_.push_back(c0);
+    if(recording_) {
+      made_leaves_.push_back(x);
+      unmade_leaves_.push_back(c0);
+      unmade_leaves_.push_back(c1);
+    }
     --leaves_;
   }
 
@@ -558,6 +670,9 @@ private:
   std::vector<Index> free_pairs_, free_vertices_;
   std::vector<bool> vertex_free_; // empty until the first coarsening
   std::vector<Index> worklist_, ring_;
+  bool recording_ = false;
+  std::vector<Index> made_leaves_, unmade_leaves_; // since record_changes()
+  std::vector<Made_vertex> made_vertices_;
   std::size_t leaves_ = 0, live_vertices_ = 0, bisections_ = 0;
   Index roots_ = 0;
   Point extent_;

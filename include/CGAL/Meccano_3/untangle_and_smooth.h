@@ -42,6 +42,10 @@ struct Untangling_options
   /// The first sweeps move every movable vertex; the later ones only the vertices of tetrahedra
   /// that are inverted or of quality below `active_quality`, where the work is.
   int full_sweeps = 3;
+  /// Whether the full sweeps move the SLIDING vertices too. False: they move the FREE vertices, and
+  /// the sliding ones only at the worst tetrahedra, as the later sweeps do (a sliding vertex's moves
+  /// are checked against the surface, which costs several times its Newton steps).
+  bool full_sweeps_slide = true;
   /// In the full sweeps but the last, a free vertex with a valid star goes this many times its step
   /// from where it was (successive over-relaxation) when its star's objective stays below the
   /// starting one: smoothing a valid mesh from a whole distortion then converges in fewer sweeps (the
@@ -555,12 +559,15 @@ Untangling_report untangle_and_smooth(std::vector<std::array<double, 3>>& points
   for(report.sweeps = 0; report.sweeps < options.max_sweeps && visits < options.max_visits &&
                          !(options.stop_requested && options.stop_requested());) {
     const bool full = report.sweeps < options.full_sweeps;
-    if(!full) {
+    if(!full || !options.full_sweeps_slide) {
       // The vertices of the worst tetrahedra: one pass over the qualities, a few of them marked.
       std::fill(active.begin(), active.end(), 0);
       for(std::size_t t = 0; t < tetrahedra.size(); ++t)
         if(quality[t] < options.active_quality)
           for(std::uint32_t v : tetrahedra[t]) active[v] = 1;
+      if(full)
+        for(std::uint32_t v : movable)
+          if(freedom[v] == Vertex_freedom::FREE) active[v] = 1;
     }
     omega = report.sweeps + 1 < options.full_sweeps ? options.over_relaxation : 1.;
     ++report.sweeps;

@@ -30,37 +30,44 @@ struct Meccano_volume
 // positions and cube points over to its new leaves. A new vertex gets the midpoint of its edge's
 // current cube points, and in the solid the midpoint of its edge inside (bisecting a valid tetrahedron
 // at an edge's midpoint keeps it valid) or its point through phi on the boundary. Returns the new
-// vertices, as indices of the new leaf mesh in increasing order.
+// vertices, as indices of the new leaf mesh in increasing order. The cost follows the change, besides
+// a pass over the leaf mesh's arrays.
 template <class K, class Change>
 std::vector<std::uint32_t> change_volume(Meccano_volume& volume, const Cube_surface_map<K>& map, Change change)
 {
   using Index = Nested_tetrahedral_mesh::Index;
+  constexpr Index none = Nested_tetrahedral_mesh::none;
   Nested_tetrahedral_mesh& nested = volume.nested;
+  const std::vector<Index> old_vertex = volume.leaves.nested_vertex;
+  nested.record_changes();
+  change(nested);
+  nested.update_leaf_mesh(volume.leaves);
+  const auto& leaves = volume.leaves;
+  // Where every vertex is, by nested index: those kept from before, then the new ones (a slot made
+  // again is new), parents first.
   std::vector<Vec3> position(nested.vertex_index_end()), cube(nested.vertex_index_end());
   std::vector<char> known(nested.vertex_index_end(), 0);
-  for(std::size_t v = 0; v < volume.leaves.points.size(); ++v) {
-    const Index n = volume.leaves.nested_vertex[v];
+  for(std::size_t v = 0; v < old_vertex.size(); ++v) {
+    const Index n = old_vertex[v];
     position[n] = volume.positions[v];
     cube[n] = volume.cube_points[v];
     known[n] = 1;
   }
-  change(nested);
-  // A slot freed by a coarsening may hold a vertex made since: what was known there is stale.
-  for(std::size_t n = 0; n < known.size(); ++n)
-    if(known[n] && !nested.is_vertex(Index(n))) known[n] = 0;
-  volume.leaves = nested.leaf_mesh();
-  const auto& leaves = volume.leaves;
-  position.resize(nested.vertex_index_end());
-  cube.resize(nested.vertex_index_end());
-  known.resize(nested.vertex_index_end(), 0);
+  std::vector<std::array<Index, 2>> parents(nested.vertex_index_end(), {none, none});
+  for(const auto& x : nested.recorded_vertices()) {
+    known[x.vertex] = 0;
+    parents[x.vertex] = {x.a, x.b};
+  }
   std::vector<std::uint32_t> fresh;
   for(std::size_t v = 0; v < leaves.points.size(); ++v)
     if(!known[leaves.nested_vertex[v]]) fresh.push_back(std::uint32_t(v));
   if(!fresh.empty()) {
-    const auto parents = nested.vertex_parents();
     std::vector<std::uint8_t> face_of(nested.vertex_index_end(), 0);
-    for(std::size_t v = 0; v < leaves.points.size(); ++v) face_of[leaves.nested_vertex[v]] = leaves.vertex_face[v];
-    // Parents before children: a reused slot's index says nothing of when its vertex was made.
+    for(std::uint32_t v : fresh) face_of[leaves.nested_vertex[v]] = leaves.vertex_face[v];
+    // The triangle of phi last found on each face: the new vertices come in bisection order, near
+    // each other, so that finding the next one is a short walk.
+    std::array<typename Cube_surface_map<K>::Index, 7> hint;
+    hint.fill(Cube_surface_map<K>::none);
     std::vector<Index> stack;
     for(std::uint32_t f : fresh) {
       stack.push_back(leaves.nested_vertex[f]);
@@ -72,7 +79,8 @@ std::vector<std::uint32_t> change_volume(Meccano_volume& volume, const Cube_surf
         else if(!known[b]) stack.push_back(b);
         else {
           cube[x] = 0.5 * (cube[a] + cube[b]);
-          position[x] = face_of[x] ? map.to_surface(face_of[x], cube[x]) : 0.5 * (position[a] + position[b]);
+          position[x] = face_of[x] ? map.to_surface(face_of[x], cube[x], hint[face_of[x]], &hint[face_of[x]])
+                                   : 0.5 * (position[a] + position[b]);
           known[x] = 1;
           stack.pop_back();
         }
