@@ -203,6 +203,7 @@ add_test(NAME installed_package_builds_a_user_project
                  -DUSER_PROJECT=${CMAKE_CURRENT_SOURCE_DIR}/installed_package
                  -DEXAMPLE_SOURCE=${PROJECT_SOURCE_DIR}/examples/Meccano_3/mesh_a_file.cpp
                  -DINPUT=${MECCANO_DATA_DIR}/sphere.off -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${MECCANO_CCACHE}
+                 -DBASEDIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_package.cmake)
 set_tests_properties(installed_package_builds_a_user_project PROPERTIES LABELS install TIMEOUT 900)
 

@@ -1,5 +1,5 @@
 # cmake -DBUILD_DIR=... -DWORK=... -DUSER_PROJECT=... -DEXAMPLE_SOURCE=... -DINPUT=model.off
-#       -DCXX=compiler [-DLAUNCHER=ccache] -P installed_package.cmake
+#       -DCXX=compiler [-DLAUNCHER=ccache [-DBASEDIR=source dir]] -P installed_package.cmake
 # Installs the build tree into WORK/prefix, builds the project USER_PROJECT (outside the source tree)
 # against the installed package, and runs it and the installed command-line program on INPUT.
 file(REMOVE_RECURSE "${WORK}")
@@ -20,6 +20,11 @@ endforeach()
 set(launcher)
 if(LAUNCHER)
   set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+  # Paths below BASEDIR (the sources and this build) hashed relative to it: a clone elsewhere
+  # reuses the objects.
+  if(BASEDIR)
+    set(ENV{CCACHE_BASEDIR} "${BASEDIR}")
+  endif()
 endif()
 run("configuring the user's project" ${CMAKE_COMMAND} -S "${USER_PROJECT}" -B "${WORK}/build" -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_CXX_COMPILER=${CXX} ${launcher} "-DCMAKE_PREFIX_PATH=${WORK}/prefix" "-DEXAMPLE_SOURCE=${EXAMPLE_SOURCE}")

@@ -321,6 +321,36 @@ std::vector<M3::Vertex_freedom> shake_bottom_face(Grid& g)
   return freedom;
 }
 
+// Runs of one Untangler (stars, colouring and qualities built once) give what as many calls of
+// untangle_and_smooth() give, run after run, bit for bit, sliding vertices included.
+TEST(UntangleAndSmooth, UntanglerRunsAreSeparateCalls)
+{
+  Grid g(6);
+  const auto freedom = shake_bottom_face(g);
+  g.shake_inner_vertices(31, 0.6);
+  auto a = g.points, b = g.points;
+  Plane_sliding sliding_a{a}, sliding_b{b};
+  M3::Untangling_options first;
+  first.full_sweeps = 1;
+  first.newton_steps = 1;
+  M3::Untangling_options second = first;
+  second.full_sweeps = 0;
+  second.power = 6;
+  M3::Untangler<Plane_sliding> untangler(a, g.tetrahedra, freedom, &sliding_a);
+  const M3::Untangling_report a1 = untangler.run(first), a2 = untangler.run(second);
+  const M3::Untangling_report b1 = M3::untangle_and_smooth(b, g.tetrahedra, freedom, first, &sliding_b);
+  const M3::Untangling_report b2 = M3::untangle_and_smooth(b, g.tetrahedra, freedom, second, &sliding_b);
+  EXPECT_GT(a1.inverted_before, 0u);
+  EXPECT_EQ(a2.inverted_after, 0u);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a1.min_quality_per_sweep, b1.min_quality_per_sweep);
+  EXPECT_EQ(a2.min_quality_before, b2.min_quality_before);
+  EXPECT_EQ(a2.mean_quality_before, b2.mean_quality_before);
+  EXPECT_EQ(a2.moved_per_sweep, b2.moved_per_sweep);
+  EXPECT_EQ(a2.colours, b2.colours);
+  EXPECT_EQ(sliding_a.committed, sliding_b.committed);
+}
+
 TEST(UntangleAndSmooth, SlidingVerticesStayOnTheirSurface)
 {
   Grid g(5);

@@ -817,10 +817,11 @@ private:
       options.full_sweeps = 1;
       options.full_sweeps_slide = false;
       options.newton_steps = 1;
-      Untangling_report u = untangle_and_smooth(points, sub.tetrahedra, freedom, options, &sliding);
+      Untangler<Sliding> untangler(points, sub.tetrahedra, freedom, &sliding);
+      Untangling_report u = untangler.run(options);
       options.full_sweeps = 0;
       options.power = quality_power;
-      u = untangle_and_smooth(points, sub.tetrahedra, freedom, options, &sliding);
+      u = untangler.run(options);
       if(report) {
         report->optimized_vertices = moving;
         report->min_quality_after = u.min_quality_after;

@@ -223,6 +223,42 @@ public:
     std::sort(added.begin(), added.end());
     added.erase(std::unique(added.begin(), added.end()), added.end());
     std::vector<Index> index(points_.size(), none);
+    // A refinement that freed no slot (the common case) keeps every vertex and leaf index and puts
+    // the new ones after them: then the kept arrays are compacted in place, with no renumbering.
+    const bool appended =
+      (added.empty() || m.nested_vertex.empty() || added.front() > m.nested_vertex.back()) &&
+      (made.empty() || m.elements.empty() || made.front() > m.elements.back()) &&
+      std::all_of(m.nested_vertex.begin(), m.nested_vertex.end(), [&](Index v) { return is_vertex(v) && !remade[v]; });
+    if(appended) {
+      std::size_t kept = 0;
+      for(std::size_t t = 0; t < m.elements.size(); ++t)
+        if(state[m.elements[t]] == 0) {
+          m.tetrahedra[kept] = m.tetrahedra[t];
+          m.elements[kept++] = m.elements[t];
+        }
+      m.tetrahedra.resize(kept);
+      m.elements.resize(kept);
+      kept = 0;
+      for(std::size_t b = 0; b < m.boundary_elements.size(); ++b)
+        if(state[m.boundary_elements[b]] == 0) {
+          m.boundary_triangles[kept] = m.boundary_triangles[b];
+          m.boundary_patches[kept] = m.boundary_patches[b];
+          m.boundary_elements[kept++] = m.boundary_elements[b];
+        }
+      m.boundary_triangles.resize(kept);
+      m.boundary_patches.resize(kept);
+      m.boundary_elements.resize(kept);
+      for(Index v : added) {
+        m.nested_vertex.push_back(v);
+        m.points.push_back(points_[v]);
+      }
+      for(std::size_t i = 0; i < m.nested_vertex.size(); ++i) index[m.nested_vertex[i]] = static_cast<Index>(i);
+      for(Index e : made) add_leaf(e, index, m);
+      set_vertex_faces(m);
+      made_leaves_.clear();
+      unmade_leaves_.clear();
+      return;
+    }
     Leaf_mesh n;
     n.nested_vertex.reserve(live_vertices_);
     std::vector<Index> renumbered(m.nested_vertex.size(), none);

@@ -9,9 +9,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "the fuzz target needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
 endif()
+# ccache with the paths under the project's folder hashed relative to it, and not the build folder
+# (the debug information's one), so that a clone at another path reuses the object.
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  get_filename_component(project_root "${CMAKE_CURRENT_SOURCE_DIR}/../../.." ABSOLUTE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER env "CCACHE_BASEDIR=${project_root}" CCACHE_NOHASHDIR=1 "${CCACHE_PROGRAM}")
 endif()
 find_package(CGAL 5.5 REQUIRED)
 add_executable(fuzz_surface_diagnosis fuzz_surface_diagnosis.cpp)
