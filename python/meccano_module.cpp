@@ -28,6 +28,8 @@
 #include <tbb/global_control.h>
 #endif
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -94,6 +96,7 @@ struct Mesh_options
   int max_level, max_sweeps, repair_rounds;
   double max_work;
   bool boundary_sliding;
+  std::optional<double> size;
 };
 
 // Meshes the accepted `surface` with the GIL released, and gives the mesh as arrays.
@@ -122,7 +125,8 @@ py::dict mesh_surface(const Surface& surface, const Mesh_options& o)
                                     .max_sweeps(o.max_sweeps)
                                     .repair_rounds(o.repair_rounds)
                                     .max_work(o.max_work)
-                                    .boundary_sliding(o.boundary_sliding));
+                                    .boundary_sliding(o.boundary_sliding)
+                                    .cell_size(o.size.value_or(std::numeric_limits<double>::infinity())));
     if(result.success()) {
       boost::unordered_map<C3T3::Vertex_handle, std::uint32_t> index;
       M3::c3t3_to_tetrahedron_soup(c3t3, soup, &index);
@@ -251,10 +255,13 @@ PYBIND11_MODULE(meccano, m)
            "    code = None\n",
            m.attr("__dict__"));
   auto options = [](double relative_tolerance, std::optional<double> tolerance, std::optional<int> threads,
-                    int max_level, int max_sweeps, int repair_rounds, double max_work, bool boundary_sliding) {
+                    int max_level, int max_sweeps, int repair_rounds, double max_work, bool boundary_sliding,
+                    std::optional<double> size) {
     if(threads && *threads < 1) throw py::value_error("threads must be at least 1");
+    if(size && !(*size > 0 && std::isfinite(*size)))
+      throw py::value_error("size must be a positive finite length, not " + std::to_string(*size));
     return Mesh_options{relative_tolerance, tolerance, threads, max_level, max_sweeps, repair_rounds, max_work,
-                        boundary_sliding};
+                        boundary_sliding, size};
   };
   const char* returns =
     "Returns a dict of numpy arrays: points (n x 3), tetrahedra (m x 4, positively oriented), cube_points (n x "
@@ -262,34 +269,36 @@ PYBIND11_MODULE(meccano, m)
     "face id 1..6), quality (m, mean ratio), surface_points and surface_triangles (the surface as the input "
     "check accepted it), surface_triangle (n, the surface triangle each boundary vertex lies on, -1 for inner "
     "vertices) and barycentric (n x 3, its coordinates there, with respect to surface_triangles' vertices); "
-    "and stats, the figures of every stage (those of meccano_mesh_3 --stats). Raises MeccanoError.";
+    "and stats, the figures of every stage (those of meccano_mesh_3 --stats). size, if given, bounds every edge's "
+    "length in the solid (in the input's units), besides the tolerance (meccano_mesh_3 --size). Raises "
+    "MeccanoError.";
   m.def(
     "mesh",
     [options](const Array<double>& vertices, const Array<std::int64_t>& faces, double relative_tolerance,
               std::optional<double> tolerance, std::optional<int> threads, int max_level, int max_sweeps,
-              int repair_rounds, double max_work, bool boundary_sliding) {
+              int repair_rounds, double max_work, bool boundary_sliding, std::optional<double> size) {
       return mesh_arrays(vertices, faces,
                          options(relative_tolerance, tolerance, threads, max_level, max_sweeps, repair_rounds, max_work,
-                                 boundary_sliding));
+                                 boundary_sliding, size));
     },
     py::arg("vertices"), py::arg("faces"), py::arg("relative_tolerance") = M3::defaults::relative_tolerance,
     py::arg("tolerance") = py::none(), py::arg("threads") = py::none(), py::arg("max_level") = M3::defaults::max_level,
     py::arg("max_sweeps") = M3::defaults::max_sweeps, py::arg("repair_rounds") = M3::defaults::repair_rounds,
-    py::arg("max_work") = M3::defaults::max_work, py::arg("boundary_sliding") = true,
+    py::arg("max_work") = M3::defaults::max_work, py::arg("boundary_sliding") = true, py::arg("size") = py::none(),
     (std::string("Meshes the solid bounded by the closed genus-zero triangle surface (vertices: n x 3, faces: "
                  "m x 3 vertex indices). ") + returns).c_str());
   m.def(
     "mesh_file",
     [options](const std::string& path, double relative_tolerance, std::optional<double> tolerance,
               std::optional<int> threads, int max_level, int max_sweeps, int repair_rounds, double max_work,
-              bool boundary_sliding) {
+              bool boundary_sliding, std::optional<double> size) {
       return mesh_file(path, options(relative_tolerance, tolerance, threads, max_level, max_sweeps, repair_rounds,
-                                     max_work, boundary_sliding));
+                                     max_work, boundary_sliding, size));
     },
     py::arg("path"), py::arg("relative_tolerance") = M3::defaults::relative_tolerance, py::arg("tolerance") = py::none(),
     py::arg("threads") = py::none(), py::arg("max_level") = M3::defaults::max_level,
     py::arg("max_sweeps") = M3::defaults::max_sweeps, py::arg("repair_rounds") = M3::defaults::repair_rounds,
-    py::arg("max_work") = M3::defaults::max_work, py::arg("boundary_sliding") = true,
+    py::arg("max_work") = M3::defaults::max_work, py::arg("boundary_sliding") = true, py::arg("size") = py::none(),
     (std::string("Meshes the solid bounded by the surface in the file (OFF, OBJ, STL, PLY, ...). ") + returns).c_str());
   m.def("untangle", &untangle, py::arg("points"), py::arg("tetrahedra"), py::arg("fixed"), py::arg("max_sweeps") = 100,
         "Untangles and smooths a tetrahedral mesh: the points where `fixed` is false move. Returns the new points "

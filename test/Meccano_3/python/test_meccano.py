@@ -73,6 +73,25 @@ def test_mesh_from_arrays_matches_the_file():
     assert np.array_equal(from_arrays["tetrahedra"], from_file["tetrahedra"])
 
 
+def longest_edges(points, tetrahedra):
+    pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
+    return np.max([np.linalg.norm(points[tetrahedra[:, i]] - points[tetrahedra[:, j]], axis=1) for i, j in pairs], axis=0)
+
+
+def test_size_bounds_every_edge_and_keeps_the_tolerance(bear):
+    # Half the longest edge of the mesh without a size: every edge within it, and more tetrahedra.
+    h = 0.5 * longest_edges(bear["points"], bear["tetrahedra"]).max()
+    sized = meccano.mesh_file(os.path.join(DATA, "bear_bis.off"), relative_tolerance=0.003, threads=2, size=h)
+    assert longest_edges(sized["points"], sized["tetrahedra"]).max() <= h * (1 + 1e-12)
+    assert sized["stats"]["tetrahedra"] > bear["stats"]["tetrahedra"]
+    assert np.all(volumes(sized["points"], sized["tetrahedra"]) > 0)
+    refinement = sized["stats"]["refinement"]
+    assert refinement["max_error"] <= refinement["tolerance"]
+    for size in (0.0, -1.0, float("inf"), float("nan")):
+        with pytest.raises(ValueError):
+            meccano.mesh_file(os.path.join(DATA, "bear_bis.off"), size=size)
+
+
 def test_bad_inputs_raise_the_documented_error():
     # A tetrahedron's surface with a face missing: not closed.
     vertices = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=float)
