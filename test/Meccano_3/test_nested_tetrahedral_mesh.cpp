@@ -137,6 +137,21 @@ TEST(NestedMesh, RefinementIsNestedAndDeterministic)
   }
   ASSERT_EQ(m.element_index_end(), twin.element_index_end());
   for(Index e = 0; e < m.element_index_end(); ++e) EXPECT_EQ(m.element(e).vertices, twin.element(e).vertices);
+  // Every vertex but the cube's corners is the midpoint of the refinement edge that made it.
+  const auto parents = m.vertex_parents();
+  ASSERT_EQ(parents.size(), m.vertex_index_end());
+  std::size_t made = 0;
+  for(Index v = 0; v < parents.size(); ++v) {
+    const auto [a, b] = parents[v];
+    if(a == Mesh::none) {
+      EXPECT_LT(v, 8u) << "vertex " << v << " has no parents";
+      continue;
+    }
+    ++made;
+    ASSERT_TRUE(m.is_vertex(a) && m.is_vertex(b));
+    for(int i = 0; i < 3; ++i) EXPECT_EQ(m.point(v)[i], 0.5 * (m.point(a)[i] + m.point(b)[i]));
+  }
+  EXPECT_EQ(made, m.vertex_index_end() - 8);
 }
 
 TEST(NestedMesh, CoarseningRestoresTheEarlierMeshExactly)

@@ -223,8 +223,8 @@ public:
     std::sort(added.begin(), added.end());
     added.erase(std::unique(added.begin(), added.end()), added.end());
     std::vector<Index> index(points_.size(), none);
-    // A refinement that freed no slot (the common case) keeps every vertex and leaf index and puts
-    // the new ones after them: then the kept arrays are compacted in place, with no renumbering.
+    // A refinement that reused no freed slot (as on a mesh never coarsened) keeps every vertex and
+    // leaf index and puts the new ones after them: the kept arrays are compacted in place.
     const bool appended =
       (added.empty() || m.nested_vertex.empty() || added.front() > m.nested_vertex.back()) &&
       (made.empty() || m.elements.empty() || made.front() > m.elements.back()) &&

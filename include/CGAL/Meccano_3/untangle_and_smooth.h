@@ -316,296 +316,333 @@ inline bool newton_direction(double (*H)[3], const Vec3& g, int n, Vec3& d)
 template <class Sliding = No_sliding>
 class Untangler
 {
+  using Tetrahedron = std::array<std::uint32_t, 4>;
+  using Vec3 = internal::Vec3;
+
 public:
   Untangler(std::vector<std::array<double, 3>>& points, const std::vector<std::array<std::uint32_t, 4>>& tetrahedra,
             const std::vector<Vertex_freedom>& freedom, Sliding* sliding = nullptr)
     : points_(points), tetrahedra_(tetrahedra), freedom_(freedom), sliding_(sliding), stars_(points.size(), tetrahedra)
   {
-    const std::size_t n = points.size();
-    const std::vector<std::size_t>& star_begin = stars_.begin;
-    const std::vector<std::uint32_t>& star = stars_.star;
-    // Greedy colouring of the movable vertices: two vertices of a tetrahedron get different colours.
-    for(std::uint32_t v = 0; v < n; ++v)
+    for(std::uint32_t v = 0; v < points.size(); ++v)
       if(freedom[v] != Vertex_freedom::FIXED && (freedom[v] != Vertex_freedom::SLIDING || sliding)) movable_.push_back(v);
-    std::vector<int> colour(n, -1);
-    {
-      // The smallest colour unused around v: from a bit set of the first 64 colours (the meshes here
-      // need about 30), from the sorted colours beyond.
-      std::vector<int> used;
-      for(std::uint32_t v : movable_) {
-        std::uint64_t taken = 0;
-        bool many = false;
-        for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
-          for(std::uint32_t w : tetrahedra[star[k]]) {
-            const int u = colour[w];
-            if(u >= 64) many = true;
-            else if(u >= 0) taken |= std::uint64_t(1) << u;
-          }
-        int c = 0;
-        while(c < 64 && (taken >> c & 1)) ++c;
-        if(c == 64 && many) {
-          used.clear();
-          for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
-            for(std::uint32_t w : tetrahedra[star[k]])
-              if(colour[w] >= 64) used.push_back(colour[w]);
-          std::sort(used.begin(), used.end());
-          for(int u : used)
-            if(u == c) ++c;
-            else if(u > c) break;
-        }
-        colour[v] = c;
-        if(int(classes_.size()) <= c) classes_.resize(c + 1);
-        classes_[c].push_back(v);
-      }
-    }
+    colour_movable_vertices();
   }
 
   /// Untangles and smooths, as `untangle_and_smooth()` does.
   Untangling_report run(const Untangling_options& options = Untangling_options())
   {
-    using namespace internal;
     const auto start = std::chrono::steady_clock::now();
     Untangling_report report;
-    std::vector<std::array<double, 3>>& points = points_;
-    const std::vector<std::array<std::uint32_t, 4>>& tetrahedra = tetrahedra_;
-    const std::vector<Vertex_freedom>& freedom = freedom_;
-    Sliding* const sliding = sliding_;
-    const std::size_t n = points.size();
-    const std::vector<std::size_t>& star_begin = stars_.begin;
-    const std::vector<std::uint32_t>& star = stars_.star;
-    const std::vector<std::uint32_t>& movable = movable_;
-    const std::vector<std::vector<std::uint32_t>>& classes = classes_;
-
-    // The even permutation of each tetrahedron that puts a given vertex last.
-    static const int last[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
-    auto quality_of = [&](const std::array<std::uint32_t, 4>& t) {
-      const Vec3 &a = points[t[0]], &b = points[t[1]], &c = points[t[2]], &d = points[t[3]];
-      const Vec3 ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
-      const double det = dot(ab, cross(ac, ad));
-      const double squares = dot(ab, ab) + dot(ac, ac) + dot(ad, ad) + dot(bc, bc) + dot(bd, bd) + dot(cd, cd);
-      const double q = squares > 0 ? 12. * cube_root(0.25 * det * det) / squares : 0.;
-      return det > 0 ? q : -q;
-    };
-    auto for_each_vertex_or_tetrahedron = [&](std::size_t count, auto&& f) { for_each_index(count, f, options.parallel, 64); };
-
-    // The quality of every tetrahedron, kept up to date after each sweep (only the stars of the
-    // visited vertices change), and its summary, summed in a fixed order.
-    std::vector<double>& quality = quality_;
-    if(quality.size() != tetrahedra.size()) {
-      quality.resize(tetrahedra.size());
-      for_each_vertex_or_tetrahedron(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
+    if(quality_.size() != tetrahedra_.size()) {
+      quality_.resize(tetrahedra_.size());
+      for_each(tetrahedra_.size(), options, [&](std::size_t t) { quality_[t] = signed_quality(tetrahedra_[t]); });
     }
-    // Over blocks of a fixed size in parallel, then over the blocks in order: the same sum with any
-    // number of threads.
-    const std::size_t block = 1024, blocks = (tetrahedra.size() + block - 1) / block;
-    std::vector<std::size_t> block_inverted(blocks);
-    std::vector<double> block_min(blocks), block_sum(blocks);
-    auto measure = [&](std::size_t& inverted, double& min_q, double& mean_q) {
-      for_each_index(blocks, [&](std::size_t i) {
-        std::size_t count = 0;
-        double low = INFINITY, sum = 0;
-        for(std::size_t t = i * block; t < std::min(tetrahedra.size(), (i + 1) * block); ++t) {
-          count += !(quality[t] > 0);
-          low = std::min(low, quality[t]);
-          sum += quality[t];
-        }
-        block_inverted[i] = count;
-        block_min[i] = low;
-        block_sum[i] = sum;
-      }, options.parallel, 1);
-      inverted = 0;
-      min_q = INFINITY;
-      double sum = 0;
-      for(std::size_t i = 0; i < blocks; ++i) {
-        inverted += block_inverted[i];
-        min_q = std::min(min_q, block_min[i]);
-        sum += block_sum[i];
-      }
-      mean_q = tetrahedra.empty() ? 0. : sum / double(tetrahedra.size());
-    };
-    measure(report.inverted_before, report.min_quality_before, report.mean_quality_before);
-    report.colours = int(classes.size());
-
-    const double p = options.power;
-    double omega = 1.; // the over-relaxation of the current sweep
-    auto optimize_vertex = [&](std::uint32_t v) {
-      const std::size_t b = star_begin[v], e = star_begin[v + 1];
-      if(b == e) return;
-      // Terms of the star with v last; delta from the star's sigmas.
-      thread_local Star_objective terms;
-      terms.clear();
-      double sigma_min = INFINITY, sigma_abs = 0;
-      for(std::size_t k = b; k < e; ++k) {
-        const auto& t = tetrahedra[star[k]];
-        int at = 0;
-        while(t[at] != v) ++at;
-        terms.add(points[t[last[at][0]]], points[t[last[at][1]]], points[t[last[at][2]]]);
-        const double sg = terms.sigma(k - b, points[v]);
-        sigma_min = std::min(sigma_min, sg);
-        sigma_abs += std::abs(sg);
-      }
-      double eps = options.relative_epsilon * sigma_abs / double(e - b);
-      // A step below a thousandth of the star's size (edge length ~ cbrt of the mean |sigma|) converges.
-      const double converged_step_square = 1e-6 * std::cbrt(std::pow(sigma_abs / double(e - b), 2.));
-      double delta = sigma_min < eps ? std::sqrt(eps * (eps - sigma_min)) : 0.;
-      auto objective = [&](const Vec3& x, Vec3* g, double (*H)[3]) {
-        if(g) {
-          *g = {0., 0., 0.};
-          for(int i = 0; i < 3; ++i) H[i][0] = H[i][1] = H[i][2] = 0.;
-        }
-        return terms(x, delta, p, g, H);
-      };
-      const bool slides = freedom[v] == Vertex_freedom::SLIDING;
-      const Vec3 start = points[v];
-      Vec3 refused{NAN, NAN, NAN}; // the end of the steps the commit refused, not tried again
-      double start_value = 0;
-      // Newton steps from points[v]. A sliding vertex's steps are trial positions, each committed when
-      // check_each (the line search goes on when a commit is refused).
-      auto descend = [&](bool check_each) {
-        for(int step = 0; step < options.newton_steps; ++step) {
-          Vec3 g;
-          double H[3][3];
-          const double value = objective(points[v], &g, H);
-          if(step == 0) start_value = value;
-          Vec3 direction;
-          Vec3 J[2];
-          int dimension = 3;
-          if(slides) {
-            sliding->tangent(v, J);
-            dimension = dot(J[1], J[1]) > 0 ? 2 : 1;
-            // Gradient and Hessian in the local coordinates: J^T g, J^T H J.
-            Vec3 gl{0., 0., 0.};
-            double Hl[3][3] = {{0}};
-            for(int i = 0; i < dimension; ++i) {
-              gl[i] = dot(J[i], g);
-              for(int j = 0; j < dimension; ++j) {
-                const Vec3 HJ{dot(Vec3{H[0][0], H[0][1], H[0][2]}, J[j]), dot(Vec3{H[1][0], H[1][1], H[1][2]}, J[j]),
-                              dot(Vec3{H[2][0], H[2][1], H[2][2]}, J[j])};
-                Hl[i][j] = dot(J[i], HJ);
-              }
-            }
-            if(dimension == 1) Hl[1][1] = 1.;
-            if(!newton_direction(Hl, gl, dimension, direction)) break;
-            if(dimension == 1) direction[1] = 0.;
-          } else if(!newton_direction(H, g, 3, direction)) {
-            break;
-          }
-          // Backtracking line search on the objective.
-          double alpha = 1.;
-          bool moved = false;
-          Vec3 step_taken{0., 0., 0.};
-          // Checked steps go down to an eighth of Newton's only: the vertex is then held by its check,
-          // and shorter steps are not worth more checks.
-          for(int k = 0; k < (check_each ? 4 : 12); ++k, alpha *= 0.5) {
-            Vec3 x;
-            if(slides) {
-              if(!sliding->move(v, alpha * direction[0], alpha * direction[1], x)) continue;
-            } else {
-              x = points[v] + alpha * direction;
-            }
-            if(x == refused || !(objective(x, nullptr, nullptr) < value)) continue;
-            if(slides) {
-              sliding->take(v);
-              if(check_each && !sliding->commit(v)) continue;
-            }
-            step_taken = x - points[v];
-            points[v] = x;
-            moved = true;
-            break;
-          }
-          if(!moved || dot(step_taken, step_taken) < converged_step_square) break;
-        }
-      };
-      descend(false);
-      if(slides && points[v] != start && !sliding->commit(v)) {
-        refused = points[v];
-        points[v] = start;
-        descend(true);
-      }
-      // A tetrahedron far smaller than its neighbours, still inverted: the objective with this epsilon
-      // hardly sees its sign (h is nearly delta around 0). Lower epsilon to its scale, as the global
-      // untangler does (Garanzha et al.), and descend again.
-      for(int lowering = 0; lowering < options.epsilon_lowerings; ++lowering) {
-        double s_min = INFINITY;
-        for(std::size_t k = b; k < e; ++k) s_min = std::min(s_min, terms.sigma(k - b, points[v]));
-        if(s_min > 0 || !(-s_min < 0.1 * eps)) break;
-        eps = std::max(-s_min, 1e-3 * eps);
-        delta = std::sqrt(eps * (eps - s_min));
-        descend(slides); // a sliding vertex's steps each checked on the surface
-      }
-      // Only where the star is valid (delta = 0: an inverted tetrahedron makes the objective
-      // infinite), so that over-relaxation never works against the untangling.
-      if(omega != 1. && !slides && delta == 0. && points[v] != start) {
-        const Vec3 x = start + omega * (points[v] - start);
-        if(objective(x, nullptr, nullptr) < start_value) points[v] = x;
-      }
-    };
-
-    double min_q = report.min_quality_before, mean_q = report.mean_quality_before;
-    std::size_t inverted = report.inverted_before;
+    Quality_summary now = summary(options.parallel);
+    report.inverted_before = now.inverted;
+    report.min_quality_before = now.min;
+    report.mean_quality_before = now.mean;
+    report.colours = int(classes_.size());
     int stalled = 0;
-    std::vector<char> active(n, 1);
-    std::vector<std::uint32_t> batch, visited, touched;
-    std::vector<int> tetrahedron_stamp(tetrahedra.size(), 0);
-    int stamp = 0;
     double visits = 0;
+    active_.assign(points_.size(), 1);
     for(report.sweeps = 0; report.sweeps < options.max_sweeps && visits < options.max_visits &&
                            !(options.stop_requested && options.stop_requested());) {
       const bool full = report.sweeps < options.full_sweeps;
-      if(!full || !options.full_sweeps_slide) {
-        // The vertices of the worst tetrahedra: one pass over the qualities, a few of them marked.
-        std::fill(active.begin(), active.end(), 0);
-        for(std::size_t t = 0; t < tetrahedra.size(); ++t)
-          if(quality[t] < options.active_quality)
-            for(std::uint32_t v : tetrahedra[t]) active[v] = 1;
-        if(full)
-          for(std::uint32_t v : movable)
-            if(freedom[v] == Vertex_freedom::FREE) active[v] = 1;
-      }
-      omega = report.sweeps + 1 < options.full_sweeps ? options.over_relaxation : 1.;
+      if(!full || !options.full_sweeps_slide) mark_active(full, options.active_quality);
+      // The over-relaxation of the sweep: in the full sweeps but the last.
+      const double omega = report.sweeps + 1 < options.full_sweeps ? options.over_relaxation : 1.;
       ++report.sweeps;
-      visited.clear();
-      for(const auto& vertices : classes) {
-        batch.clear();
-        for(std::uint32_t v : vertices)
-          if(active[v]) batch.push_back(v);
-        visited.insert(visited.end(), batch.begin(), batch.end());
-        for_each_vertex_or_tetrahedron(batch.size(), [&](std::size_t i) { optimize_vertex(batch[i]); });
-      }
-      if(full) {
-        for_each_vertex_or_tetrahedron(tetrahedra.size(), [&](std::size_t t) { quality[t] = quality_of(tetrahedra[t]); });
-      } else {
-        // The stars of the visited vertices, each tetrahedron once.
-        touched.clear();
-        ++stamp;
-        for(std::uint32_t v : visited)
-          for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
-            if(tetrahedron_stamp[star[k]] != stamp) {
-              tetrahedron_stamp[star[k]] = stamp;
-              touched.push_back(star[k]);
-            }
-        for_each_vertex_or_tetrahedron(touched.size(), [&](std::size_t i) { quality[touched[i]] = quality_of(tetrahedra[touched[i]]); });
-      }
-      const double previous_min = min_q, previous_mean = mean_q;
-      const std::size_t previous_inverted = inverted;
-      measure(inverted, min_q, mean_q);
-      report.inverted_per_sweep.push_back(inverted);
-      report.moved_per_sweep.push_back(visited.size());
-      visits += double(visited.size());
-      report.min_quality_per_sweep.push_back(min_q);
-      const bool slow = inverted >= previous_inverted && min_q - previous_min < options.stop_improvement &&
-                        mean_q - previous_mean < options.stop_improvement;
+      sweep(options, omega);
+      update_qualities(full, options);
+      const Quality_summary previous = now;
+      now = summary(options.parallel);
+      report.inverted_per_sweep.push_back(now.inverted);
+      report.moved_per_sweep.push_back(visited_.size());
+      visits += double(visited_.size());
+      report.min_quality_per_sweep.push_back(now.min);
+      const bool slow = now.inverted >= previous.inverted && now.min - previous.min < options.stop_improvement &&
+                        now.mean - previous.mean < options.stop_improvement;
       stalled = report.sweeps > options.full_sweeps && slow ? stalled + 1 : 0;
       if(stalled >= options.patience) break;
     }
-    report.inverted_after = inverted;
-    report.min_quality_after = min_q;
-    report.mean_quality_after = mean_q;
+    report.inverted_after = now.inverted;
+    report.min_quality_after = now.min;
+    report.mean_quality_after = now.mean;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
   }
 
 private:
+  struct Quality_summary
+  {
+    std::size_t inverted = 0;
+    double min = INFINITY, mean = 0;
+  };
+
+  // What one visit of a vertex works with: the terms of its star (v last in each tetrahedron) and
+  // the regularization of the objective.
+  struct Visit
+  {
+    std::uint32_t v;
+    internal::Star_objective& terms;
+    double p, eps, delta;
+    bool slides;
+    double converged_step_square; // a step shorter than this converges
+    Vec3 refused{{NAN, NAN, NAN}}; // the end of the steps the commit refused, not tried again
+    double start_value = 0;
+
+    double objective(const Vec3& x, Vec3* g, double (*H)[3]) const
+    {
+      if(g) {
+        *g = {0., 0., 0.};
+        for(int i = 0; i < 3; ++i) H[i][0] = H[i][1] = H[i][2] = 0.;
+      }
+      return terms(x, delta, p, g, H);
+    }
+  };
+
+  template <class F>
+  static void for_each(std::size_t count, const Untangling_options& options, F&& f)
+  {
+    internal::for_each_index(count, f, options.parallel, 64);
+  }
+
+  // Greedy colouring of the movable vertices: two vertices of a tetrahedron get different colours.
+  void colour_movable_vertices()
+  {
+    const std::vector<std::size_t>& star_begin = stars_.begin;
+    const std::vector<std::uint32_t>& star = stars_.star;
+    std::vector<int> colour(points_.size(), -1);
+    // The smallest colour unused around v: from a bit set of the first 64 colours (the meshes here
+    // need about 30), from the sorted colours beyond.
+    std::vector<int> used;
+    for(std::uint32_t v : movable_) {
+      std::uint64_t taken = 0;
+      bool many = false;
+      for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
+        for(std::uint32_t w : tetrahedra_[star[k]]) {
+          const int u = colour[w];
+          if(u >= 64) many = true;
+          else if(u >= 0) taken |= std::uint64_t(1) << u;
+        }
+      int c = 0;
+      while(c < 64 && (taken >> c & 1)) ++c;
+      if(c == 64 && many) {
+        used.clear();
+        for(std::size_t k = star_begin[v]; k < star_begin[v + 1]; ++k)
+          for(std::uint32_t w : tetrahedra_[star[k]])
+            if(colour[w] >= 64) used.push_back(colour[w]);
+        std::sort(used.begin(), used.end());
+        for(int u : used)
+          if(u == c) ++c;
+          else if(u > c) break;
+      }
+      colour[v] = c;
+      if(int(classes_.size()) <= c) classes_.resize(c + 1);
+      classes_[c].push_back(v);
+    }
+  }
+
+  // The mean ratio, negative when the tetrahedron is inverted.
+  double signed_quality(const Tetrahedron& t) const
+  {
+    using namespace internal;
+    const Vec3 &a = points_[t[0]], &b = points_[t[1]], &c = points_[t[2]], &d = points_[t[3]];
+    const Vec3 ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
+    const double det = dot(ab, cross(ac, ad));
+    const double squares = dot(ab, ab) + dot(ac, ac) + dot(ad, ad) + dot(bc, bc) + dot(bd, bd) + dot(cd, cd);
+    const double q = squares > 0 ? 12. * cube_root(0.25 * det * det) / squares : 0.;
+    return det > 0 ? q : -q;
+  }
+
+  // The inverted count, the minimum and the mean of the qualities: over blocks of a fixed size in
+  // parallel, then over the blocks in order, so that the sum is the same with any number of threads.
+  Quality_summary summary(bool parallel) const
+  {
+    const std::size_t block = 1024, blocks = (tetrahedra_.size() + block - 1) / block;
+    std::vector<Quality_summary> of_block(blocks);
+    internal::for_each_index(blocks, [&](std::size_t i) {
+      Quality_summary s;
+      for(std::size_t t = i * block; t < std::min(tetrahedra_.size(), (i + 1) * block); ++t) {
+        s.inverted += !(quality_[t] > 0);
+        s.min = std::min(s.min, quality_[t]);
+        s.mean += quality_[t];
+      }
+      of_block[i] = s;
+    }, parallel, 1);
+    Quality_summary all;
+    double sum = 0;
+    for(const Quality_summary& s : of_block) {
+      all.inverted += s.inverted;
+      all.min = std::min(all.min, s.min);
+      sum += s.mean;
+    }
+    all.mean = tetrahedra_.empty() ? 0. : sum / double(tetrahedra_.size());
+    return all;
+  }
+
+  // The vertices of the worst tetrahedra, from one pass over the qualities; in a full sweep, every
+  // free vertex besides.
+  void mark_active(bool full, double active_quality)
+  {
+    std::fill(active_.begin(), active_.end(), 0);
+    for(std::size_t t = 0; t < tetrahedra_.size(); ++t)
+      if(quality_[t] < active_quality)
+        for(std::uint32_t v : tetrahedra_[t]) active_[v] = 1;
+    if(full)
+      for(std::uint32_t v : movable_)
+        if(freedom_[v] == Vertex_freedom::FREE) active_[v] = 1;
+  }
+
+  // Visits the active vertices colour by colour, those of a colour in parallel; they go to visited_.
+  void sweep(const Untangling_options& options, double omega)
+  {
+    visited_.clear();
+    for(const auto& vertices : classes_) {
+      batch_.clear();
+      for(std::uint32_t v : vertices)
+        if(active_[v]) batch_.push_back(v);
+      visited_.insert(visited_.end(), batch_.begin(), batch_.end());
+      for_each(batch_.size(), options, [&](std::size_t i) { optimize_vertex(batch_[i], options, omega); });
+    }
+  }
+
+  // The qualities after a sweep: of every tetrahedron after a full one, else of the stars of the
+  // visited vertices, each tetrahedron once.
+  void update_qualities(bool full, const Untangling_options& options)
+  {
+    if(full) {
+      for_each(tetrahedra_.size(), options, [&](std::size_t t) { quality_[t] = signed_quality(tetrahedra_[t]); });
+      return;
+    }
+    if(tetrahedron_stamp_.size() != tetrahedra_.size()) tetrahedron_stamp_.assign(tetrahedra_.size(), 0);
+    touched_.clear();
+    ++stamp_;
+    for(std::uint32_t v : visited_)
+      for(std::size_t k = stars_.begin[v]; k < stars_.begin[v + 1]; ++k)
+        if(tetrahedron_stamp_[stars_.star[k]] != stamp_) {
+          tetrahedron_stamp_[stars_.star[k]] = stamp_;
+          touched_.push_back(stars_.star[k]);
+        }
+    for_each(touched_.size(), options, [&](std::size_t i) { quality_[touched_[i]] = signed_quality(tetrahedra_[touched_[i]]); });
+  }
+
+  // One visit of v: Newton steps on its star's objective, with epsilon lowered where a tiny
+  // tetrahedron is left inverted, then the over-relaxation `omega` where the star is valid.
+  void optimize_vertex(std::uint32_t v, const Untangling_options& options, double omega)
+  {
+    using namespace internal;
+    // The even permutation of each tetrahedron that puts a given vertex last.
+    static const int last[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+    const std::size_t b = stars_.begin[v], e = stars_.begin[v + 1];
+    if(b == e) return;
+    thread_local Star_objective terms;
+    terms.clear();
+    double sigma_min = INFINITY, sigma_abs = 0;
+    for(std::size_t k = b; k < e; ++k) {
+      const auto& t = tetrahedra_[stars_.star[k]];
+      int at = 0;
+      while(t[at] != v) ++at;
+      terms.add(points_[t[last[at][0]]], points_[t[last[at][1]]], points_[t[last[at][2]]]);
+      const double sg = terms.sigma(k - b, points_[v]);
+      sigma_min = std::min(sigma_min, sg);
+      sigma_abs += std::abs(sg);
+    }
+    const double eps = options.relative_epsilon * sigma_abs / double(e - b);
+    // A step below a thousandth of the star's size (edge length ~ cbrt of the mean |sigma|) converges.
+    Visit visit{v, terms, options.power, eps, sigma_min < eps ? std::sqrt(eps * (eps - sigma_min)) : 0.,
+                freedom_[v] == Vertex_freedom::SLIDING, 1e-6 * std::cbrt(std::pow(sigma_abs / double(e - b), 2.))};
+    const Vec3 start = points_[v];
+    descend(visit, false, options.newton_steps);
+    if(visit.slides && points_[v] != start && !sliding_->commit(v)) {
+      visit.refused = points_[v];
+      points_[v] = start;
+      descend(visit, true, options.newton_steps);
+    }
+    // A tetrahedron far smaller than its neighbours, still inverted: the objective with this epsilon
+    // hardly sees its sign (h is nearly delta around 0). Lower epsilon to its scale, as the global
+    // untangler does (Garanzha et al.), and descend again.
+    for(int lowering = 0; lowering < options.epsilon_lowerings; ++lowering) {
+      double s_min = INFINITY;
+      for(std::size_t k = b; k < e; ++k) s_min = std::min(s_min, terms.sigma(k - b, points_[v]));
+      if(s_min > 0 || !(-s_min < 0.1 * visit.eps)) break;
+      visit.eps = std::max(-s_min, 1e-3 * visit.eps);
+      visit.delta = std::sqrt(visit.eps * (visit.eps - s_min));
+      descend(visit, visit.slides, options.newton_steps); // a sliding vertex's steps each checked on the surface
+    }
+    // Only where the star is valid (delta = 0: an inverted tetrahedron makes the objective
+    // infinite), so that over-relaxation never works against the untangling.
+    if(omega != 1. && !visit.slides && visit.delta == 0. && points_[v] != start) {
+      const Vec3 x = start + omega * (points_[v] - start);
+      if(visit.objective(x, nullptr, nullptr) < visit.start_value) points_[v] = x;
+    }
+  }
+
+  // Newton steps from the vertex's position, each with a backtracking line search. A sliding vertex's
+  // steps are trial positions, each committed when `check_each` (the line search goes on when a
+  // commit is refused).
+  void descend(Visit& visit, bool check_each, int newton_steps)
+  {
+    using namespace internal;
+    const std::uint32_t v = visit.v;
+    for(int step = 0; step < newton_steps; ++step) {
+      Vec3 g;
+      double H[3][3];
+      const double value = visit.objective(points_[v], &g, H);
+      if(step == 0) visit.start_value = value;
+      Vec3 direction;
+      if(!(visit.slides ? sliding_direction(v, g, H, direction) : newton_direction(H, g, 3, direction))) break;
+      double alpha = 1.;
+      bool moved = false;
+      Vec3 step_taken{0., 0., 0.};
+      // Checked steps go down to an eighth of Newton's only: the vertex is then held by its check,
+      // and shorter steps are not worth more checks.
+      for(int k = 0; k < (check_each ? 4 : 12); ++k, alpha *= 0.5) {
+        Vec3 x;
+        if(visit.slides) {
+          if(!sliding_->move(v, alpha * direction[0], alpha * direction[1], x)) continue;
+        } else {
+          x = points_[v] + alpha * direction;
+        }
+        if(x == visit.refused || !(visit.objective(x, nullptr, nullptr) < value)) continue;
+        if(visit.slides) {
+          sliding_->take(v);
+          if(check_each && !sliding_->commit(v)) continue;
+        }
+        step_taken = x - points_[v];
+        points_[v] = x;
+        moved = true;
+        break;
+      }
+      if(!moved || dot(step_taken, step_taken) < visit.converged_step_square) break;
+    }
+  }
+
+  // The Newton direction of a sliding vertex in its local coordinates: from the gradient J^T g and
+  // the Hessian J^T H J along the derivatives J of its position (one of them zero on a curve).
+  bool sliding_direction(std::uint32_t v, const Vec3& g, double (*H)[3], Vec3& direction) const
+  {
+    using namespace internal;
+    Vec3 J[2];
+    sliding_->tangent(v, J);
+    const int dimension = dot(J[1], J[1]) > 0 ? 2 : 1;
+    Vec3 gl{0., 0., 0.};
+    double Hl[3][3] = {{0}};
+    for(int i = 0; i < dimension; ++i) {
+      gl[i] = dot(J[i], g);
+      for(int j = 0; j < dimension; ++j) {
+        const Vec3 HJ{dot(Vec3{H[0][0], H[0][1], H[0][2]}, J[j]), dot(Vec3{H[1][0], H[1][1], H[1][2]}, J[j]),
+                      dot(Vec3{H[2][0], H[2][1], H[2][2]}, J[j])};
+        Hl[i][j] = dot(J[i], HJ);
+      }
+    }
+    if(dimension == 1) Hl[1][1] = 1.;
+    if(!newton_direction(Hl, gl, dimension, direction)) return false;
+    if(dimension == 1) direction[1] = 0.;
+    return true;
+  }
+
   std::vector<std::array<double, 3>>& points_;
   const std::vector<std::array<std::uint32_t, 4>>& tetrahedra_;
   const std::vector<Vertex_freedom> freedom_;
@@ -614,6 +651,12 @@ private:
   std::vector<std::uint32_t> movable_;
   std::vector<std::vector<std::uint32_t>> classes_; // the movable vertices by colour
   std::vector<double> quality_;                     // of every tetrahedron, from the first run on
+  // The sweeps' working sets: the vertices to visit, those of a colour, those visited; the
+  // tetrahedra whose quality changed, found by a stamp.
+  std::vector<char> active_;
+  std::vector<std::uint32_t> batch_, visited_, touched_;
+  std::vector<int> tetrahedron_stamp_;
+  int stamp_ = 0;
 };
 
 /// \ingroup PkgMeccano3Ref

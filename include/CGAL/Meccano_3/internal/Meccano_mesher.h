@@ -415,9 +415,7 @@ private:
   {
     Meccano_result& r = *result_;
     r.seconds_of(Meccano_stage::OPTIMIZATION) = timed([&] {
-      Untangling_options options;
-      options.max_sweeps = settings_.max_sweeps;
-      options.stop_requested = settings_.stop_requested;
+      Untangling_options options = sweep_options();
       // The first meccano's optimization, repairs included, is bounded in work too.
       if(std::isinf(visit_budget_)) visit_budget_ = settings_.max_work * double(volume.positions.size());
       std::vector<Vertex_freedom> freedom = fixed_boundary(volume);
@@ -436,18 +434,10 @@ private:
             settings_.surface_error);
         return spend(untangle_and_smooth(volume.positions, volume.leaves.tetrahedra, sliding->freedom(), budgeted(o), sliding.get()));
       };
-      // Sweeps over every vertex with the boundary sliding, then over the worst only. The full sweeps
-      // raise the mean quality: the boundary vertices spread over the surface a little more in each.
-      // One Newton step per visit there: the neighbours move again in the next sweep anyway (on the
-      // armadillo, six sweeps of one step cost what four of four do, for a higher mean). The inner
-      // vertices follow the boundary faster over-relaxed: five sweeps so reach what six did without.
-      Untangling_options full = options;
-      full.full_sweeps = settings_.sliding_sweeps;
-      full.newton_steps = 1;
-      full.over_relaxation = settings_.sliding_over_relaxation;
+      // Sweeps over every vertex with the boundary sliding, then over the worst only.
+      const Untangling_options full = full_sweep_options();
       if(settings_.boundary_sliding) r.sliding = run(full);
-      options.full_sweeps = 0;
-      options.power = settings_.quality_power;
+      options = quality_sweep_options();
       // Runs with the high power untangle what is left as long as they make progress. When they make
       // none, epsilon is lowered further where a tiny tetrahedron is left inverted; then the inner vertices
       // around the tangles move all at once (the global untangler); a bisection of the inverted
@@ -484,6 +474,34 @@ private:
     });
     r.inverted_after_optimization = inverted(volume);
     done(Meccano_stage::OPTIMIZATION);
+  }
+
+  Untangling_options sweep_options() const
+  {
+    Untangling_options options;
+    options.max_sweeps = settings_.max_sweeps;
+    options.stop_requested = settings_.stop_requested;
+    return options;
+  }
+  // The full sweeps raise the mean quality: the boundary vertices spread over the surface a little
+  // more in each. One Newton step per visit: the neighbours move again in the next sweep anyway (on
+  // the armadillo, six sweeps of one step cost what four of four do, for a higher mean). The inner
+  // vertices follow the boundary faster over-relaxed: five sweeps so reach what six did without.
+  Untangling_options full_sweep_options() const
+  {
+    Untangling_options full = sweep_options();
+    full.full_sweeps = settings_.sliding_sweeps;
+    full.newton_steps = 1;
+    full.over_relaxation = settings_.sliding_over_relaxation;
+    return full;
+  }
+  // Sweeps over the vertices of the worst tetrahedra with a high power, which raise the minimum.
+  Untangling_options quality_sweep_options() const
+  {
+    Untangling_options options = sweep_options();
+    options.full_sweeps = 0;
+    options.power = settings_.quality_power;
+    return options;
   }
 
   // The global untangler on the inner vertices around the inverted tetrahedra, the references their
