@@ -149,6 +149,155 @@ private:
   double theta_;
 };
 
+// Six times the signed volume of t.
+inline double volume6(const std::vector<Vec3>& p, const std::array<std::uint32_t, 4>& t)
+{
+  return dot(p[t[1]] - p[t[0]], cross(p[t[2]] - p[t[0]], p[t[3]] - p[t[0]]));
+}
+
+// The unknowns of the global untangling: the free vertices within `rings` of the inverted tetrahedra
+// (by breadth-first layers; all of them when rings <= 0), and the tetrahedra at them.
+struct Untangling_region
+{
+  std::vector<int> unknown; // per vertex: its unknown, -1 if it has none
+  std::vector<std::uint32_t> free_vertices, tetrahedra;
+};
+
+inline Untangling_region untangling_region(const std::vector<Vec3>& points,
+                                           const std::vector<std::array<std::uint32_t, 4>>& tetrahedra,
+                                           const std::vector<Vertex_freedom>& freedom, int rings)
+{
+  const std::size_t n = points.size();
+  Untangling_region region;
+  const Vertex_stars stars(n, tetrahedra);
+  std::vector<int> ring(n, -1);
+  std::vector<std::uint32_t> layer;
+  for(const auto& t : tetrahedra)
+    if(!(volume6(points, t) > 0))
+      for(std::uint32_t v : t)
+        if(ring[v] < 0) {
+          ring[v] = 0;
+          layer.push_back(v);
+        }
+  if(layer.empty()) return region;
+  for(int r = 1; rings <= 0 || r <= rings; ++r) {
+    std::vector<std::uint32_t> next;
+    for(std::uint32_t v : layer)
+      for(std::size_t k = stars.begin[v]; k < stars.begin[v + 1]; ++k)
+        for(std::uint32_t w : tetrahedra[stars.star[k]])
+          if(ring[w] < 0) {
+            ring[w] = r;
+            next.push_back(w);
+          }
+    if(next.empty()) break;
+    layer.swap(next);
+  }
+  region.unknown.assign(n, -1);
+  for(std::uint32_t v = 0; v < n; ++v)
+    if(ring[v] >= 0 && freedom[v] == Vertex_freedom::FREE) {
+      region.unknown[v] = int(region.free_vertices.size());
+      region.free_vertices.push_back(v);
+    }
+  for(std::uint32_t t = 0; t < tetrahedra.size(); ++t)
+    if(std::any_of(tetrahedra[t].begin(), tetrahedra[t].end(), [&](std::uint32_t v) { return region.unknown[v] >= 0; }))
+      region.tetrahedra.push_back(t);
+  return region;
+}
+
+inline double dot_n(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double s = 0;
+  for(std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+inline double max_abs(const std::vector<double>& a)
+{
+  double s = 0;
+  for(double v : a) s = std::max(s, std::abs(v));
+  return s;
+}
+
+// L-BFGS from x with a backtracking (Armijo) line search: `evaluate(x, g)` gives the energy at x and
+// its gradient in g. It stops when the largest gradient component falls below `gradient_reduction`
+// times the first one, when the energy stalls or no step is accepted, after `max_iterations`, or
+// when `go_on()` is false. Returns the energy at x; the iterations are added to `iterations`.
+template <class Evaluate, class Go_on>
+double minimize_lbfgs(std::vector<double>& x, Evaluate&& evaluate, Go_on&& go_on, const Global_untangling_options& options,
+                      int& iterations)
+{
+  const std::size_t m = x.size();
+  std::vector<double> g(m), d(m), x_new(m), g_new(m), alpha(options.history);
+  std::deque<std::vector<double>> S, Y;
+  std::deque<double> rho;
+  double E = evaluate(x, g);
+  const double g0 = max_abs(g);
+  for(int it = 0; it < options.max_iterations && max_abs(g) > options.gradient_reduction * g0 && go_on(); ++it) {
+    ++iterations;
+    // Two-loop recursion.
+    d = g;
+    for(std::size_t j = S.size(); j-- > 0;) {
+      alpha[j] = rho[j] * dot_n(S[j], d);
+      for(std::size_t i = 0; i < m; ++i) d[i] -= alpha[j] * Y[j][i];
+    }
+    const double gamma = S.empty() ? 1. / std::max(1e-300, std::sqrt(dot_n(g, g))) : dot_n(S.back(), Y.back()) / dot_n(Y.back(), Y.back());
+    for(double& v : d) v *= gamma;
+    for(std::size_t j = 0; j < S.size(); ++j) {
+      const double beta = rho[j] * dot_n(Y[j], d);
+      for(std::size_t i = 0; i < m; ++i) d[i] += (alpha[j] - beta) * S[j][i];
+    }
+    for(double& v : d) v = -v;
+    double slope = dot_n(g, d);
+    if(!(slope < 0)) { // not a descent direction: steepest descent, history dropped
+      S.clear();
+      Y.clear();
+      rho.clear();
+      for(std::size_t i = 0; i < m; ++i) d[i] = -g[i] / std::max(1e-300, std::sqrt(dot_n(g, g)));
+      slope = dot_n(g, d);
+    }
+    double step = 1, E_new = E;
+    bool accepted = false;
+    for(int k = 0; k < 50 && !accepted; ++k, step *= 0.5) {
+      for(std::size_t i = 0; i < m; ++i) x_new[i] = x[i] + step * d[i];
+      E_new = evaluate(x_new, g_new);
+      accepted = E_new <= E + 1e-4 * step * slope;
+    }
+    if(!accepted) break;
+    std::vector<double> s(m), y(m);
+    for(std::size_t i = 0; i < m; ++i) {
+      s[i] = x_new[i] - x[i];
+      y[i] = g_new[i] - g[i];
+    }
+    const double sy = dot_n(s, y);
+    if(sy > 1e-300) {
+      S.push_back(std::move(s));
+      Y.push_back(std::move(y));
+      rho.push_back(1. / sy);
+      if(int(S.size()) > options.history) {
+        S.pop_front();
+        Y.pop_front();
+        rho.pop_front();
+      }
+    }
+    const bool stalled = std::abs(E - E_new) <= 1e-14 * std::abs(E);
+    x.swap(x_new);
+    g.swap(g_new);
+    E = E_new;
+    if(stalled) break;
+  }
+  return E;
+}
+
+// The regularization of the next solve (Garanzha et al.): from the energy's relative decrease s
+// of the last one and the smallest det J, the epsilon that makes chi(D_min) (1 - s) times what it is.
+inline double lowered_epsilon(double epsilon, double min_det, double s)
+{
+  const double root = std::sqrt(epsilon * epsilon + min_det * min_det);
+  const double chi = min_det > 0 ? 0.5 * (min_det + root) : 0.5 * epsilon * epsilon / (root - min_det);
+  const double mu = (1. - s) * chi;
+  return min_det < mu ? 2. * std::sqrt(mu * (mu - min_det)) : 1e-10;
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeccano3Ref
@@ -172,49 +321,11 @@ inline Global_untangling_report untangle_globally(std::vector<std::array<double,
   using namespace internal;
   const auto start = std::chrono::steady_clock::now();
   Global_untangling_report report;
-  const std::size_t n = points.size();
-  auto volume6 = [&](const std::vector<Vec3>& p, const std::array<std::uint32_t, 4>& t) {
-    return dot(p[t[1]] - p[t[0]], cross(p[t[2]] - p[t[0]], p[t[3]] - p[t[0]]));
-  };
-
-  // The region: free vertices within `rings` of the inverted tetrahedra, by breadth-first layers.
-  const Vertex_stars stars(n, tetrahedra);
-  std::vector<int> ring(n, -1);
-  std::vector<std::uint32_t> layer;
-  for(const auto& t : tetrahedra)
-    if(!(volume6(points, t) > 0))
-      for(std::uint32_t v : t)
-        if(ring[v] < 0) {
-          ring[v] = 0;
-          layer.push_back(v);
-        }
-  if(layer.empty()) return report;
-  for(int r = 1; options.rings <= 0 || r <= options.rings; ++r) {
-    std::vector<std::uint32_t> next;
-    for(std::uint32_t v : layer)
-      for(std::size_t k = stars.begin[v]; k < stars.begin[v + 1]; ++k)
-        for(std::uint32_t w : tetrahedra[stars.star[k]])
-          if(ring[w] < 0) {
-            ring[w] = r;
-            next.push_back(w);
-          }
-    if(next.empty()) break;
-    layer.swap(next);
-  }
-  std::vector<int> unknown(n, -1);
-  std::vector<std::uint32_t> free_vertices;
-  for(std::uint32_t v = 0; v < n; ++v)
-    if(ring[v] >= 0 && freedom[v] == Vertex_freedom::FREE) {
-      unknown[v] = int(free_vertices.size());
-      free_vertices.push_back(v);
-    }
-  std::vector<std::uint32_t> region;
-  for(std::uint32_t t = 0; t < tetrahedra.size(); ++t)
-    if(std::any_of(tetrahedra[t].begin(), tetrahedra[t].end(), [&](std::uint32_t v) { return unknown[v] >= 0; }))
-      region.push_back(t);
+  const Untangling_region region = untangling_region(points, tetrahedra, freedom, options.rings);
+  const std::vector<std::uint32_t>& free_vertices = region.free_vertices;
   report.free_vertices = free_vertices.size();
-  report.tetrahedra = region.size();
-  for(std::uint32_t t : region) report.inverted_before += !(volume6(points, tetrahedra[t]) > 0);
+  report.tetrahedra = region.tetrahedra.size();
+  for(std::uint32_t t : region.tetrahedra) report.inverted_before += !(volume6(points, tetrahedra[t]) > 0);
   if(free_vertices.empty()) {
     report.inverted_after = report.inverted_before;
     return report;
@@ -223,7 +334,7 @@ inline Global_untangling_report untangle_globally(std::vector<std::array<double,
   // The reference scaled to the region's current volume (or its absolute volume if that is not
   // positive), so that D = 1 is the size the region has.
   double current = 0, absolute = 0, wanted = 0;
-  for(std::uint32_t t : region) {
+  for(std::uint32_t t : region.tetrahedra) {
     const double v = volume6(points, tetrahedra[t]);
     current += v;
     absolute += std::abs(v);
@@ -232,117 +343,38 @@ inline Global_untangling_report untangle_globally(std::vector<std::array<double,
   const double scale = std::cbrt((current > 0 ? current : absolute) / wanted);
   std::vector<Vec3> scaled(reference);
   for(Vec3& p : scaled) p = scale * p;
-  Foldover_free_energy energy(tetrahedra, scaled, region, unknown, options.theta);
+  Foldover_free_energy energy(tetrahedra, scaled, region.tetrahedra, region.unknown, options.theta);
 
-  // L-BFGS on the unknowns' coordinates, with a backtracking line search.
-  const std::size_t m = 3 * free_vertices.size();
+  // The unknowns' coordinates, 3 per free vertex.
   std::vector<Vec3> trial = points;
   auto set = [&](const std::vector<double>& x, std::vector<Vec3>& p) {
     for(std::size_t i = 0; i < free_vertices.size(); ++i) p[free_vertices[i]] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
   };
   double evaluations = 0;
-  const double budget = options.max_tetrahedron_evaluations;
   auto evaluate = [&](const std::vector<double>& x, std::vector<double>& g) {
-    evaluations += double(region.size());
+    evaluations += double(region.tetrahedra.size());
     set(x, trial);
     std::fill(g.begin(), g.end(), 0.);
     return energy(trial, &g);
   };
-  auto dot_n = [](const std::vector<double>& a, const std::vector<double>& b) {
-    double s = 0;
-    for(std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-    return s;
-  };
-  auto max_abs = [](const std::vector<double>& a) {
-    double s = 0;
-    for(double v : a) s = std::max(s, std::abs(v));
-    return s;
-  };
-  std::vector<double> x(m), g(m), d(m), x_new(m), g_new(m), alpha(options.history);
+  auto within_budget = [&] { return evaluations < options.max_tetrahedron_evaluations; };
+  std::vector<double> x(3 * free_vertices.size()), scratch(x.size());
   for(std::size_t i = 0; i < free_vertices.size(); ++i)
     for(int k = 0; k < 3; ++k) x[3 * i + k] = points[free_vertices[i]][k];
-  auto solve = [&]() {
-    std::deque<std::vector<double>> S, Y;
-    std::deque<double> rho;
-    double E = evaluate(x, g);
-    const double g0 = max_abs(g);
-    for(int it = 0; it < options.max_iterations && max_abs(g) > options.gradient_reduction * g0 && evaluations < budget;
-        ++it) {
-      ++report.iterations;
-      // Two-loop recursion.
-      d = g;
-      for(std::size_t j = S.size(); j-- > 0;) {
-        alpha[j] = rho[j] * dot_n(S[j], d);
-        for(std::size_t i = 0; i < m; ++i) d[i] -= alpha[j] * Y[j][i];
-      }
-      const double gamma = S.empty() ? 1. / std::max(1e-300, std::sqrt(dot_n(g, g))) : dot_n(S.back(), Y.back()) / dot_n(Y.back(), Y.back());
-      for(double& v : d) v *= gamma;
-      for(std::size_t j = 0; j < S.size(); ++j) {
-        const double beta = rho[j] * dot_n(Y[j], d);
-        for(std::size_t i = 0; i < m; ++i) d[i] += (alpha[j] - beta) * S[j][i];
-      }
-      for(double& v : d) v = -v;
-      double slope = dot_n(g, d);
-      if(!(slope < 0)) { // not a descent direction: steepest descent, history dropped
-        S.clear();
-        Y.clear();
-        rho.clear();
-        for(std::size_t i = 0; i < m; ++i) d[i] = -g[i] / std::max(1e-300, std::sqrt(dot_n(g, g)));
-        slope = dot_n(g, d);
-      }
-      double step = 1, E_new = E;
-      bool accepted = false;
-      for(int k = 0; k < 50 && !accepted; ++k, step *= 0.5) {
-        for(std::size_t i = 0; i < m; ++i) x_new[i] = x[i] + step * d[i];
-        E_new = evaluate(x_new, g_new);
-        accepted = E_new <= E + 1e-4 * step * slope;
-      }
-      if(!accepted) break;
-      std::vector<double> s(m), y(m);
-      for(std::size_t i = 0; i < m; ++i) {
-        s[i] = x_new[i] - x[i];
-        y[i] = g_new[i] - g[i];
-      }
-      const double sy = dot_n(s, y);
-      if(sy > 1e-300) {
-        S.push_back(std::move(s));
-        Y.push_back(std::move(y));
-        rho.push_back(1. / sy);
-        if(int(S.size()) > options.history) {
-          S.pop_front();
-          Y.pop_front();
-          rho.pop_front();
-        }
-      }
-      const bool stalled = std::abs(E - E_new) <= 1e-14 * std::abs(E);
-      x.swap(x_new);
-      g.swap(g_new);
-      E = E_new;
-      if(stalled) break;
-    }
-    return E;
-  };
 
-  std::vector<double> scratch(m);
-  set(x, trial);
   double min_det = 0;
   std::size_t inverted = energy.determinants(trial, min_det);
-  while(inverted > 0 && report.solves < options.max_solves && evaluations < budget) {
+  while(inverted > 0 && report.solves < options.max_solves && within_budget()) {
     ++report.solves;
     const double before = evaluate(x, scratch);
-    const double after = solve();
+    const double after = minimize_lbfgs(x, evaluate, within_budget, options, report.iterations);
     set(x, trial);
     inverted = energy.determinants(trial, min_det);
-    const double s = std::max(1. - after / before, 0.1);
-    const double eps = energy.epsilon;
-    const double root = std::sqrt(eps * eps + min_det * min_det);
-    const double chi = min_det > 0 ? 0.5 * (min_det + root) : 0.5 * eps * eps / (root - min_det);
-    const double mu = (1. - s) * chi;
-    energy.epsilon = min_det < mu ? 2. * std::sqrt(mu * (mu - min_det)) : 1e-10;
+    energy.epsilon = lowered_epsilon(energy.epsilon, min_det, std::max(1. - after / before, 0.1));
   }
   // Kept only if it untangled more than it tangled.
   std::size_t after = 0;
-  for(std::uint32_t t : region) after += !(volume6(trial, tetrahedra[t]) > 0);
+  for(std::uint32_t t : region.tetrahedra) after += !(volume6(trial, tetrahedra[t]) > 0);
   if(after < report.inverted_before) {
     points = trial;
     report.inverted_after = after;
