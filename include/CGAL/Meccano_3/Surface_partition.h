@@ -624,6 +624,130 @@ inline std::size_t straighten_borders(const Triangle_surface& s, std::vector<std
   return moved;
 }
 
+// The area of each patch of `label`.
+inline std::array<double, 6> patch_areas(const std::vector<double>& area, const std::vector<std::uint8_t>& label)
+{
+  std::array<double, 6> a{};
+  for(std::uint32_t f = 0; f < label.size(); ++f) a[label[f] - 1] += area[f];
+  return a;
+}
+
+// The smallest over the largest patch area, each relative to its face's area in `face_areas`.
+inline double patch_balance(const std::vector<double>& area, const std::vector<std::uint8_t>& label,
+                            const std::array<double, 3>& face_areas)
+{
+  std::array<double, 6> a = patch_areas(area, label);
+  for(int i = 0; i < 6; ++i) a[i] /= face_areas[face_axis(i + 1)];
+  return *std::min_element(a.begin(), a.end()) / *std::max_element(a.begin(), a.end());
+}
+
+// Rotations of the cube: `axes`, then `count` - 1 turns of them about directions spread over the
+// sphere (a golden-angle spiral), by 15, 45 or 75 degrees.
+inline std::vector<std::array<Vec3, 3>> cube_rotations(const std::array<Vec3, 3>& axes, int count)
+{
+  std::vector<std::array<Vec3, 3>> rotations{axes};
+  const double golden = 3.14159265358979323846 * (3. - std::sqrt(5.));
+  for(int i = 1; i < count; ++i) {
+    const double z = 1. - 2. * (i + 0.5) / count, r = std::sqrt(1. - z * z);
+    const Vec3 k{r * std::cos(golden * i), r * std::sin(golden * i), z};
+    const double angle = (15. + 30. * (i % 3)) * 3.14159265358979323846 / 180.;
+    std::array<Vec3, 3> turned;
+    for(int a = 0; a < 3; ++a) { // Rodrigues' rotation of each axis about k
+      const Vec3& v = axes[a];
+      turned[a] = std::cos(angle) * v + std::sin(angle) * cross(k, v) + ((1 - std::cos(angle)) * dot(k, v)) * k;
+    }
+    rotations.push_back(turned);
+  }
+  return rotations;
+}
+
+// The label of each triangle from its `direction` (of its centroid on the flowed sphere).
+inline std::vector<std::uint8_t> labels_of_directions(const std::array<Vec3, 3>& axes, const std::vector<Vec3>& direction,
+                                                      const std::array<double, 3>& stretch)
+{
+  std::vector<std::uint8_t> label(direction.size());
+  for(std::uint32_t f = 0; f < direction.size(); ++f) label[f] = label_of_direction(axes, direction[f], stretch);
+  return label;
+}
+
+// For a box: the labelling box stretched along the axes whose faces are too small on the surface,
+// so that the patches' areas approach the faces' `options.face_areas`.
+inline void fit_face_areas(const std::vector<double>& area, const std::vector<Vec3>& direction,
+                           const Partition_options& options, std::array<double, 3>& stretch)
+{
+  const auto& target = options.face_areas;
+  if(target[0] == target[1] && target[1] == target[2]) return;
+  for(int round = 0; round < options.area_fitting_rounds; ++round) {
+    const std::array<double, 6> a = patch_areas(area, labels_of_directions(options.axes, direction, stretch));
+    const double total = std::accumulate(a.begin(), a.end(), 0.), target_total = target[0] + target[1] + target[2];
+    for(int k = 0; k < 3; ++k) {
+      const double share = (a[2 * k] + a[2 * k + 1]) / total, wanted = target[k] / target_total;
+      // A face too small on the surface gets a wider cone of directions: its half-extent shrinks.
+      stretch[k] *= std::clamp(std::sqrt(std::max(share, 1e-6) / wanted), 0.5, 2.);
+    }
+    const double mean = std::cbrt(stretch[0] * stretch[1] * stretch[2]);
+    for(double& x : stretch) x /= mean;
+  }
+}
+
+// Whether the labels `label` make a compatible partition after the repairs (its borders and
+// corners in `out`). The flowed sphere's borders zigzag: straighter ones are kept when the
+// partition stays compatible (the borders of the normals' labels are the solid's own edges).
+inline bool repaired_and_compatible(const Triangle_surface& s, const std::vector<double>& area, Island_merge order,
+                                    std::vector<std::uint8_t>& label, Surface_partition& out, Partition_report& report)
+{
+  report.relabelled_triangles = smooth_labels(s, label, 2);
+  report.relabelled_triangles += merge_islands(s, area, label, order);
+  report.check = check_partition(s, label, &out);
+  if(!report.check.compatible || order != Island_merge::ALL_AT_ONCE) return report.check.compatible;
+  std::vector<std::uint8_t> straight = label;
+  const std::size_t straightened = straighten_borders(s, straight, out.borders);
+  Surface_partition attempt;
+  const Partition_check check = check_partition(s, straight, &attempt);
+  if(check.compatible) {
+    label.swap(straight);
+    out.borders = attempt.borders;
+    out.corners = attempt.corners;
+    report.check = check;
+    report.relabelled_triangles += straightened;
+  }
+  return true;
+}
+
+// The labels by the cube's central projection of the surface flowed to a sphere: the rotations of
+// the cube tried from the best balanced until one is compatible after the repairs.
+inline void label_by_flowed_sphere(const Triangle_surface& s, const std::vector<double>& area,
+                                   const Partition_options& options, std::vector<std::uint8_t>& label,
+                                   Surface_partition& out, Partition_report& report)
+{
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const Conformal_flow flow = conformal_flow_to_sphere(s, options.max_flow_steps, options.flow_time_step);
+  report.flow_steps = flow.steps;
+  report.star_shaped = flow.star_shaped;
+  report.roundness = flow.roundness;
+  const auto t1 = Clock::now();
+  report.seconds_flow = std::chrono::duration<double>(t1 - t0).count();
+
+  std::vector<Vec3> direction(s.triangles.size());
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+    const auto& t = s.triangles[f];
+    direction[f] = flow.positions[t[0]] + flow.positions[t[1]] + flow.positions[t[2]];
+  }
+  const std::vector<std::array<Vec3, 3>> rotations = cube_rotations(options.axes, options.rotation_candidates);
+  fit_face_areas(area, direction, options, report.stretch);
+  std::vector<std::pair<double, int>> order;
+  for(int i = 0; i < int(rotations.size()); ++i)
+    order.emplace_back(-patch_balance(area, labels_of_directions(rotations[i], direction, report.stretch), options.face_areas), i);
+  std::stable_sort(order.begin(), order.end());
+  for(const auto& candidate : order) {
+    ++report.rotations_tried;
+    label = labels_of_directions(rotations[candidate.second], direction, report.stretch);
+    if(repaired_and_compatible(s, area, Island_merge::ALL_AT_ONCE, label, out, report)) break;
+  }
+  report.seconds_labels = std::chrono::duration<double>(Clock::now() - t1).count();
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeccano3Ref
@@ -637,7 +761,6 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
                                    const Partition_options& options = Partition_options())
 {
   using namespace internal;
-  using Clock = std::chrono::steady_clock;
   Partition_report report;
   Triangle_surface s;
   for(const auto& p : points) s.points.push_back({double(p[0]), double(p[1]), double(p[2])});
@@ -656,105 +779,17 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
 
   std::vector<double> area(s.triangles.size());
   for(std::uint32_t f = 0; f < s.triangles.size(); ++f) area[f] = s.area(f);
-  auto patch_areas = [&](const std::vector<std::uint8_t>& label) {
-    std::array<double, 6> a{};
-    for(std::uint32_t f = 0; f < label.size(); ++f) a[label[f] - 1] += area[f];
-    return a;
-  };
-  auto balance_of = [&](const std::vector<std::uint8_t>& label) {
-    std::array<double, 6> a = patch_areas(label);
-    for(int i = 0; i < 6; ++i) a[i] /= options.face_areas[face_axis(i + 1)];
-    return *std::min_element(a.begin(), a.end()) / *std::max_element(a.begin(), a.end());
-  };
   std::vector<std::uint8_t> label;
-  // Whether the labels `label` make a compatible partition after the repairs. The flowed sphere's
-  // borders zigzag: straighter ones are kept when the partition stays compatible (the borders of
-  // the normals' labels are the solid's own edges).
-  auto repaired_and_compatible = [&](Island_merge order) {
-    report.relabelled_triangles = smooth_labels(s, label, 2);
-    report.relabelled_triangles += merge_islands(s, area, label, order);
-    report.check = check_partition(s, label, &out);
-    if(!report.check.compatible || order != Island_merge::ALL_AT_ONCE) return report.check.compatible;
-    std::vector<std::uint8_t> straight = label;
-    const std::size_t straightened = straighten_borders(s, straight, out.borders);
-    Surface_partition attempt;
-    const Partition_check check = check_partition(s, straight, &attempt);
-    if(check.compatible) {
-      label.swap(straight);
-      out.borders = attempt.borders;
-      out.corners = attempt.corners;
-      report.check = check;
-      report.relabelled_triangles += straightened;
-    }
-    return true;
-  };
   if(options.label_by_normals) {
     // Which pieces move first changes which patches meet: both orders are tried.
     report.by_normals = true;
     for(Island_merge order : {Island_merge::SMALLEST_FIRST, Island_merge::LARGEST_FIRST}) {
       label.resize(s.triangles.size());
       for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = label_of_direction(options.axes, s.normal(f));
-      if(repaired_and_compatible(order)) break;
+      if(repaired_and_compatible(s, area, order, label, out, report)) break;
     }
   } else {
-    const auto t0 = Clock::now();
-    const Conformal_flow flow = conformal_flow_to_sphere(s, options.max_flow_steps, options.flow_time_step);
-    report.flow_steps = flow.steps;
-    report.star_shaped = flow.star_shaped;
-    report.roundness = flow.roundness;
-    const auto t1 = Clock::now();
-    report.seconds_flow = std::chrono::duration<double>(t1 - t0).count();
-
-    std::vector<Vec3> direction(s.triangles.size());
-    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
-      const auto& t = s.triangles[f];
-      direction[f] = flow.positions[t[0]] + flow.positions[t[1]] + flow.positions[t[2]];
-    }
-
-    // Rotations of the cube: the given axes, then turned about directions spread over the sphere.
-    std::vector<std::array<Vec3, 3>> rotations{options.axes};
-    const double golden = 3.14159265358979323846 * (3. - std::sqrt(5.));
-    for(int i = 1; i < options.rotation_candidates; ++i) {
-      const double z = 1. - 2. * (i + 0.5) / options.rotation_candidates, r = std::sqrt(1. - z * z);
-      const Vec3 k{r * std::cos(golden * i), r * std::sin(golden * i), z};
-      const double angle = (15. + 30. * (i % 3)) * 3.14159265358979323846 / 180.;
-      std::array<Vec3, 3> axes;
-      for(int a = 0; a < 3; ++a) { // Rodrigues' rotation of each axis about k
-        const Vec3& v = options.axes[a];
-        axes[a] = std::cos(angle) * v + std::sin(angle) * cross(k, v) + ((1 - std::cos(angle)) * dot(k, v)) * k;
-      }
-      rotations.push_back(axes);
-    }
-    auto labels_for = [&](const std::array<Vec3, 3>& axes) {
-      std::vector<std::uint8_t> label(s.triangles.size());
-      for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = label_of_direction(axes, direction[f], report.stretch);
-      return label;
-    };
-    // A box: the labelling box stretched along the axes whose faces are too small on the surface.
-    const auto& target = options.face_areas;
-    if(target[0] != target[1] || target[1] != target[2])
-      for(int round = 0; round < options.area_fitting_rounds; ++round) {
-        const std::array<double, 6> a = patch_areas(labels_for(options.axes));
-        const double total = std::accumulate(a.begin(), a.end(), 0.), target_total = target[0] + target[1] + target[2];
-        for(int k = 0; k < 3; ++k) {
-          const double share = (a[2 * k] + a[2 * k + 1]) / total, wanted = target[k] / target_total;
-          // A face too small on the surface gets a wider cone of directions: its half-extent shrinks.
-          report.stretch[k] *= std::clamp(std::sqrt(std::max(share, 1e-6) / wanted), 0.5, 2.);
-        }
-        const double mean = std::cbrt(report.stretch[0] * report.stretch[1] * report.stretch[2]);
-        for(double& x : report.stretch) x /= mean;
-      }
-
-    std::vector<std::pair<double, int>> order;
-    for(int i = 0; i < int(rotations.size()); ++i) order.emplace_back(-balance_of(labels_for(rotations[i])), i);
-    std::stable_sort(order.begin(), order.end());
-
-    for(const auto& candidate : order) {
-      ++report.rotations_tried;
-      label = labels_for(rotations[candidate.second]);
-      if(repaired_and_compatible(Island_merge::ALL_AT_ONCE)) break;
-    }
-    report.seconds_labels = std::chrono::duration<double>(Clock::now() - t1).count();
+    label_by_flowed_sphere(s, area, options, label, out, report);
   }
   if(!report.check.compatible) {
     report.status = Error_code::PARTITION_FAILED;
@@ -769,7 +804,7 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
   if(report.split_edges > 0) report.check = check_partition(s, label, &out);
   area.resize(s.triangles.size());
   for(std::uint32_t f = 0; f < s.triangles.size(); ++f) area[f] = s.area(f);
-  report.balance = balance_of(label);
+  report.balance = patch_balance(area, label, options.face_areas);
   report.triangles = s.triangles.size();
   out.points = s.points;
   out.triangles = s.triangles;
