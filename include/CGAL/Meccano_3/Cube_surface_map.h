@@ -472,15 +472,14 @@ private:
     }
   }
 
-  void map_patch(const Surface_partition& partition, int f, Face_map_report& report)
+  using Patch_mesh = CGAL::Surface_mesh<typename K::Point_3>;
+
+  // The triangles of patch f as a mesh of their own; `global` gives each of its vertices' index in
+  // the surface. False if they do not make a manifold surface.
+  bool patch_mesh(int f, Patch_mesh& mesh, std::vector<Index>& global) const
   {
-    namespace SMP = CGAL::Surface_mesh_parameterization;
-    using namespace internal;
-    using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
-    using vertex_descriptor = typename Mesh::Vertex_index;
-    Mesh mesh;
+    using vertex_descriptor = typename Patch_mesh::Vertex_index;
     std::vector<vertex_descriptor> local(points_.size(), vertex_descriptor());
-    std::vector<Index> global;
     for(Index t = 0; t < triangles_.size(); ++t) {
       if(patch_[t] != f) continue;
       std::array<vertex_descriptor, 3> v;
@@ -492,11 +491,23 @@ private:
         }
         v[i] = local[g];
       }
-      if(mesh.add_face(v[0], v[1], v[2]) == Mesh::null_face()) {
-        report.status = Error_code::FACE_MAP_FAILED;
-        report.message = "patch " + std::to_string(f) + " is not a manifold surface";
-        return;
-      }
+      if(mesh.add_face(v[0], v[1], v[2]) == Patch_mesh::null_face()) return false;
+    }
+    return true;
+  }
+
+  void map_patch(const Surface_partition& partition, int f, Face_map_report& report)
+  {
+    namespace SMP = CGAL::Surface_mesh_parameterization;
+    using namespace internal;
+    using Mesh = Patch_mesh;
+    using vertex_descriptor = typename Mesh::Vertex_index;
+    Mesh mesh;
+    std::vector<Index> global;
+    if(!patch_mesh(f, mesh, global)) {
+      report.status = Error_code::FACE_MAP_FAILED;
+      report.message = "patch " + std::to_string(f) + " is not a manifold surface";
+      return;
     }
     report.patch_vertices[f - 1] = num_vertices(mesh);
     report.patch_triangles[f - 1] = num_faces(mesh);

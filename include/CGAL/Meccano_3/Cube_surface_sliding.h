@@ -172,20 +172,37 @@ public:
   bool within_tolerance(std::uint32_t v) const { return close_to_surface(v, cube_[v], positions_[v], triangle_[v]); }
 
 private:
+  // A boundary triangle around the vertex being moved, with the vertex at its new place.
+  struct Fan_triangle
+  {
+    int face;
+    std::array<std::uint32_t, 3> vertex;
+    Point cube[3], position[3];
+    internal::Vec3 normal;
+    std::array<double, 2> gradient[2]; // of the barycentric coordinates b0 and b1, in the face's (u, w)
+  };
+
   // Are the boundary triangles around v, with v at cube point c and position x, within the tolerance
   // of the surface? The error is piecewise linear on the overlay of a triangle with the face's
   // parameter triangulation, so it is largest at the overlay's vertices: the surface vertices that
   // the triangle covers and the crossings of its edges (it is zero at the triangle's corners).
   bool close_to_surface(std::uint32_t v, const Point& c, const Point& x, Index hint) const
   {
-    using namespace internal;
     // A hint per cube face: a vertex on a cube edge has triangles on two faces, and the other face's
     // hint comes from a neighbour located there (a tree query otherwise).
     std::array<Index, 7> face_hint;
     face_hint.fill(Cube_surface_map<K>::none);
     face_hint[map_.patches()[hint]] = hint;
-    const bool parametric = measure_ == Surface_error::PARAMETRIC;
     thread_local std::vector<Fan_triangle> fan;
+    return make_fan(v, c, x, fan, face_hint) && edges_close(v, fan, face_hint) && covered_vertices_close(c, fan, face_hint);
+  }
+
+  // The boundary triangles around v, with v at cube point c and position x; false if one of them is
+  // flat. `face_hint` gets a triangle of phi near them on each of their cube faces.
+  bool make_fan(std::uint32_t v, const Point& c, const Point& x, std::vector<Fan_triangle>& fan,
+                std::array<Index, 7>& face_hint) const
+  {
+    using namespace internal;
     fan.clear();
     for(std::size_t k = fan_begin_[v]; k < fan_begin_[v + 1]; ++k) {
       const auto& t = boundary_triangles_[fan_[k]];
@@ -214,15 +231,26 @@ private:
         ft.gradient[i] = {(q[w] - r[w]) / area, (r[u] - q[u]) / area};
       }
     }
-    // The error at a cube point given by its barycentric coordinates b in a triangle of the fan.
-    auto close = [&](const Fan_triangle& ft, const Point& surface_point, const std::array<double, 3>& b) {
-      const Point linear = b[0] * ft.position[0] + b[1] * ft.position[1] + b[2] * ft.position[2];
-      return (parametric ? norm(surface_point - linear) : std::abs(dot(surface_point - linear, ft.normal))) <= tolerance_;
-    };
-    // The error is largest at the surface vertices the fan covers and where its edges cross the
-    // surface's edges. PARAMETRIC: the error along an edge depends on the edge alone, so the edges
-    // opposite v keep their errors and each edge from v is measured once (it has two triangles).
-    // GEOMETRIC: the triangles' planes move, all their edges are measured.
+    return true;
+  }
+
+  // Whether the error at a cube point, given by its barycentric coordinates b in a triangle of the
+  // fan, is within the tolerance.
+  bool close(const Fan_triangle& ft, const Point& surface_point, const std::array<double, 3>& b) const
+  {
+    using namespace internal;
+    const Point linear = b[0] * ft.position[0] + b[1] * ft.position[1] + b[2] * ft.position[2];
+    return (measure_ == Surface_error::PARAMETRIC ? norm(surface_point - linear)
+                                                  : std::abs(dot(surface_point - linear, ft.normal))) <= tolerance_;
+  }
+
+  // The error where the fan's edges cross the surface's edges. PARAMETRIC: the error along an edge
+  // depends on the edge alone, so the edges opposite v keep their errors and each edge from v is
+  // measured once (it has two triangles). GEOMETRIC: the triangles' planes move, all their edges are
+  // measured.
+  bool edges_close(std::uint32_t v, const std::vector<Fan_triangle>& fan, const std::array<Index, 7>& face_hint) const
+  {
+    const bool parametric = measure_ == Surface_error::PARAMETRIC;
     thread_local std::vector<std::uint32_t> measured; // the other ends of the edges from v measured
     measured.clear();
     for(const Fan_triangle& ft : fan)
@@ -245,7 +273,14 @@ private:
         });
         if(!ok) return false;
       }
-    // The covered surface vertices: one search per cube face over the box of the fan's triangles there.
+    return true;
+  }
+
+  // The error at the surface vertices the fan covers: one search per cube face over the box of the
+  // fan's triangles there (c, the moved vertex's cube point, starts it).
+  bool covered_vertices_close(const Point& c, const std::vector<Fan_triangle>& fan, const std::array<Index, 7>& face_hint) const
+  {
+    using namespace internal;
     for(int f = 1; f <= 6; ++f) {
       Point low{INFINITY, INFINITY, INFINITY}, high{-INFINITY, -INFINITY, -INFINITY};
       bool on_face = false;
@@ -280,15 +315,6 @@ private:
     return true;
   }
 
-  // A boundary triangle around the vertex being moved, with the vertex at its new place.
-  struct Fan_triangle
-  {
-    int face;
-    std::array<std::uint32_t, 3> vertex;
-    Point cube[3], position[3];
-    internal::Vec3 normal;
-    std::array<double, 2> gradient[2]; // of the barycentric coordinates b0 and b1, in the face's (u, w)
-  };
 
   static int on_sides(const Point& c)
   {

@@ -356,6 +356,34 @@ private:
     return r;
   }
 
+  // The method computes in a unit box, where no finite input overflows and its units change nothing
+  // but rounding; points and lengths go back to the input's units at the end.
+  using Checked_surface = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+  void to_unit_box(Checked_surface& checked, internal::Meccano_settings& settings)
+  {
+    using Point = Checked_surface::Point;
+    unit_ = internal::Unit_box::of(CGAL::Polygon_mesh_processing::bbox(checked));
+    for(auto v : vertices(checked)) {
+      const Vec3 u = unit_.to_unit(internal::to_vec(checked.point(v)));
+      checked.point(v) = Point(u[0], u[1], u[2]);
+    }
+    settings.tolerance = unit_.to_unit(settings.tolerance);
+    if(settings.center) settings.center = unit_.to_unit(*settings.center);
+    if(settings.size) settings.size = unit_.to_unit(*settings.size);
+    settings.unit_box = unit_;
+  }
+  void to_input_units(Meccano_result& result) const
+  {
+    result.tolerance = unit_.from_unit(result.tolerance);
+    result.bounding_box_diagonal = unit_.from_unit(result.bounding_box_diagonal);
+    result.refinement.max_error = unit_.from_unit(result.refinement.max_error);
+    Meccano_placement& placement = result.placement;
+    placement.center = unit_.from_unit(placement.center);
+    placement.size = unit_.from_unit(placement.size);
+    placement.clearance = unit_.from_unit(placement.clearance);
+    for(double& e : placement.extents) e = unit_.from_unit(e);
+  }
+
   template <class TriangleMesh, class NamedParameters>
   Meccano_result build_stages(const TriangleMesh& surface, const NamedParameters& np)
   {
@@ -384,7 +412,7 @@ private:
     auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, surface));
 
     // 1. The input check, on a copy that the method owns (triangulated, outward).
-    CGAL::Surface_mesh<Epick::Point_3> checked;
+    Checked_surface checked;
     const auto check_start = std::chrono::steady_clock::now();
     result.input = diagnose_surface(surface, checked, vpm);
     result.seconds_of(Meccano_stage::INPUT_CHECK) =
@@ -392,18 +420,7 @@ private:
     visitor(Meccano_stage::INPUT_CHECK, result);
     if(!result.input.accepted()) return finish(result.input.status, result.input.message);
 
-    // The method computes in a unit box, where no finite input overflows and its units change nothing
-    // but rounding; points and lengths go back to the input's units at the end.
-    unit_ = internal::Unit_box::of(CGAL::Polygon_mesh_processing::bbox(checked));
-    for(auto v : vertices(checked)) {
-      const Vec3 u = unit_.to_unit(internal::to_vec(checked.point(v)));
-      checked.point(v) = Epick::Point_3(u[0], u[1], u[2]);
-    }
-    settings.tolerance = unit_.to_unit(settings.tolerance);
-    if(settings.center) settings.center = unit_.to_unit(*settings.center);
-    if(settings.size) settings.size = unit_.to_unit(*settings.size);
-    settings.unit_box = unit_;
-
+    to_unit_box(checked, settings);
     // 2.-7. The stages.
     {
       internal::Meccano_mesher<Epick, decltype(visitor)> mesher(settings, visitor);
@@ -417,14 +434,7 @@ private:
       refine_to_size(cell_size, settings, result);
       for(Nested_index e : volume_.leaves.elements) result.levels = std::max(result.levels, int(volume_.nested.element(e).level));
     }
-    result.tolerance = unit_.from_unit(result.tolerance);
-    result.bounding_box_diagonal = unit_.from_unit(result.bounding_box_diagonal);
-    result.refinement.max_error = unit_.from_unit(result.refinement.max_error);
-    Meccano_placement& placement = result.placement;
-    placement.center = unit_.from_unit(placement.center);
-    placement.size = unit_.from_unit(placement.size);
-    placement.clearance = unit_.from_unit(placement.clearance);
-    for(double& e : placement.extents) e = unit_.from_unit(e);
+    to_input_units(result);
     if(result.status != Error_code::SUCCESS) return finish(result.status, "");
 
     // The result, checked with exact predicates.

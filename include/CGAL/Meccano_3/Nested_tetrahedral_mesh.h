@@ -222,86 +222,14 @@ public:
     }
     std::sort(added.begin(), added.end());
     added.erase(std::unique(added.begin(), added.end()), added.end());
-    std::vector<Index> index(points_.size(), none);
     // A refinement that reused no freed slot (as on a mesh never coarsened) keeps every vertex and
     // leaf index and puts the new ones after them: the kept arrays are compacted in place.
     const bool appended =
       (added.empty() || m.nested_vertex.empty() || added.front() > m.nested_vertex.back()) &&
       (made.empty() || m.elements.empty() || made.front() > m.elements.back()) &&
       std::all_of(m.nested_vertex.begin(), m.nested_vertex.end(), [&](Index v) { return is_vertex(v) && !remade[v]; });
-    if(appended) {
-      std::size_t kept = 0;
-      for(std::size_t t = 0; t < m.elements.size(); ++t)
-        if(state[m.elements[t]] == 0) {
-          m.tetrahedra[kept] = m.tetrahedra[t];
-          m.elements[kept++] = m.elements[t];
-        }
-      m.tetrahedra.resize(kept);
-      m.elements.resize(kept);
-      kept = 0;
-      for(std::size_t b = 0; b < m.boundary_elements.size(); ++b)
-        if(state[m.boundary_elements[b]] == 0) {
-          m.boundary_triangles[kept] = m.boundary_triangles[b];
-          m.boundary_patches[kept] = m.boundary_patches[b];
-          m.boundary_elements[kept++] = m.boundary_elements[b];
-        }
-      m.boundary_triangles.resize(kept);
-      m.boundary_patches.resize(kept);
-      m.boundary_elements.resize(kept);
-      for(Index v : added) {
-        m.nested_vertex.push_back(v);
-        m.points.push_back(points_[v]);
-      }
-      for(std::size_t i = 0; i < m.nested_vertex.size(); ++i) index[m.nested_vertex[i]] = static_cast<Index>(i);
-      for(Index e : made) add_leaf(e, index, m);
-      set_vertex_faces(m);
-      made_leaves_.clear();
-      unmade_leaves_.clear();
-      return;
-    }
-    Leaf_mesh n;
-    n.nested_vertex.reserve(live_vertices_);
-    std::vector<Index> renumbered(m.nested_vertex.size(), none);
-    std::size_t j = 0;
-    auto add_vertex = [&](Index v) {
-      index[v] = static_cast<Index>(n.nested_vertex.size());
-      n.nested_vertex.push_back(v);
-    };
-    for(std::size_t i = 0; i < m.nested_vertex.size(); ++i) {
-      const Index v = m.nested_vertex[i];
-      if(!is_vertex(v) || remade[v]) continue;
-      while(j < added.size() && added[j] < v) add_vertex(added[j++]);
-      add_vertex(v);
-      renumbered[i] = index[v];
-    }
-    while(j < added.size()) add_vertex(added[j++]);
-    n.points.reserve(n.nested_vertex.size());
-    for(Index v : n.nested_vertex) n.points.push_back(points_[v]);
-    // The leaves: those kept, renumbered, merged with the new ones, by element index.
-    n.tetrahedra.reserve(leaves_);
-    n.elements.reserve(leaves_);
-    std::size_t next = 0, triangle = 0;
-    n.boundary_triangles.reserve(m.boundary_triangles.size() + made.size());
-    n.boundary_patches.reserve(m.boundary_triangles.size() + made.size());
-    n.boundary_elements.reserve(m.boundary_triangles.size() + made.size());
-    for(std::size_t t = 0; t < m.elements.size(); ++t) {
-      const Index e = m.elements[t];
-      while(next < made.size() && made[next] < e) add_leaf(made[next++], index, n);
-      for(; triangle < m.boundary_elements.size() && m.boundary_elements[triangle] < e; ++triangle) {}
-      if(state[e] != 0) continue; // gone, or made again (then added as new)
-      const auto& q = m.tetrahedra[t];
-      n.tetrahedra.push_back({renumbered[q[0]], renumbered[q[1]], renumbered[q[2]], renumbered[q[3]]});
-      n.elements.push_back(e);
-      for(; triangle < m.boundary_elements.size() && m.boundary_elements[triangle] == e; ++triangle) {
-        const auto& b = m.boundary_triangles[triangle];
-        n.boundary_triangles.push_back({renumbered[b[0]], renumbered[b[1]], renumbered[b[2]]});
-        n.boundary_patches.push_back(m.boundary_patches[triangle]);
-        n.boundary_elements.push_back(e);
-      }
-    }
-    while(next < made.size()) add_leaf(made[next++], index, n);
-    set_vertex_faces(n);
-    m = std::move(n);
+    if(appended) append_to_leaf_mesh(m, state, made, added);
+    else merge_into_leaf_mesh(m, state, made, remade, added);
     made_leaves_.clear();
     unmade_leaves_.clear();
   }
@@ -530,6 +458,90 @@ private:
       return cur == e;
     };
     if(!walk(3)) walk(2); // an open ring (a boundary edge): the rest lies the other way round
+  }
+
+  // update_leaf_mesh() when the kept leaves and vertices keep their indices: the gone leaves
+  // (`state` 1) are compacted out, the `added` vertices and the `made` leaves put after the rest.
+  void append_to_leaf_mesh(Leaf_mesh& m, const std::vector<std::uint8_t>& state, const std::vector<Index>& made,
+                           const std::vector<Index>& added) const
+  {
+    std::size_t kept = 0;
+    for(std::size_t t = 0; t < m.elements.size(); ++t)
+      if(state[m.elements[t]] == 0) {
+        m.tetrahedra[kept] = m.tetrahedra[t];
+        m.elements[kept++] = m.elements[t];
+      }
+    m.tetrahedra.resize(kept);
+    m.elements.resize(kept);
+    kept = 0;
+    for(std::size_t b = 0; b < m.boundary_elements.size(); ++b)
+      if(state[m.boundary_elements[b]] == 0) {
+        m.boundary_triangles[kept] = m.boundary_triangles[b];
+        m.boundary_patches[kept] = m.boundary_patches[b];
+        m.boundary_elements[kept++] = m.boundary_elements[b];
+      }
+    m.boundary_triangles.resize(kept);
+    m.boundary_patches.resize(kept);
+    m.boundary_elements.resize(kept);
+    for(Index v : added) {
+      m.nested_vertex.push_back(v);
+      m.points.push_back(points_[v]);
+    }
+    std::vector<Index> index(points_.size(), none);
+    for(std::size_t i = 0; i < m.nested_vertex.size(); ++i) index[m.nested_vertex[i]] = static_cast<Index>(i);
+    for(Index e : made) add_leaf(e, index, m);
+    set_vertex_faces(m);
+  }
+
+  // update_leaf_mesh() in general: the kept vertices and leaves renumbered and merged with the new
+  // ones (`added`, `made`) by nested index, into a new leaf mesh.
+  void merge_into_leaf_mesh(Leaf_mesh& m, const std::vector<std::uint8_t>& state, const std::vector<Index>& made,
+                            const std::vector<char>& remade, const std::vector<Index>& added) const
+  {
+    std::vector<Index> index(points_.size(), none);
+    Leaf_mesh n;
+    n.nested_vertex.reserve(live_vertices_);
+    std::vector<Index> renumbered(m.nested_vertex.size(), none);
+    std::size_t j = 0;
+    auto add_vertex = [&](Index v) {
+      index[v] = static_cast<Index>(n.nested_vertex.size());
+      n.nested_vertex.push_back(v);
+    };
+    for(std::size_t i = 0; i < m.nested_vertex.size(); ++i) {
+      const Index v = m.nested_vertex[i];
+      if(!is_vertex(v) || remade[v]) continue;
+      while(j < added.size() && added[j] < v) add_vertex(added[j++]);
+      add_vertex(v);
+      renumbered[i] = index[v];
+    }
+    while(j < added.size()) add_vertex(added[j++]);
+    n.points.reserve(n.nested_vertex.size());
+    for(Index v : n.nested_vertex) n.points.push_back(points_[v]);
+    // The leaves: those kept, renumbered, merged with the new ones, by element index.
+    n.tetrahedra.reserve(leaves_);
+    n.elements.reserve(leaves_);
+    std::size_t next = 0, triangle = 0;
+    n.boundary_triangles.reserve(m.boundary_triangles.size() + made.size());
+    n.boundary_patches.reserve(m.boundary_triangles.size() + made.size());
+    n.boundary_elements.reserve(m.boundary_triangles.size() + made.size());
+    for(std::size_t t = 0; t < m.elements.size(); ++t) {
+      const Index e = m.elements[t];
+      while(next < made.size() && made[next] < e) add_leaf(made[next++], index, n);
+      for(; triangle < m.boundary_elements.size() && m.boundary_elements[triangle] < e; ++triangle) {}
+      if(state[e] != 0) continue; // gone, or made again (then added as new)
+      const auto& q = m.tetrahedra[t];
+      n.tetrahedra.push_back({renumbered[q[0]], renumbered[q[1]], renumbered[q[2]], renumbered[q[3]]});
+      n.elements.push_back(e);
+      for(; triangle < m.boundary_elements.size() && m.boundary_elements[triangle] == e; ++triangle) {
+        const auto& b = m.boundary_triangles[triangle];
+        n.boundary_triangles.push_back({renumbered[b[0]], renumbered[b[1]], renumbered[b[2]]});
+        n.boundary_patches.push_back(m.boundary_patches[triangle]);
+        n.boundary_elements.push_back(e);
+      }
+    }
+    while(next < made.size()) add_leaf(made[next++], index, n);
+    set_vertex_faces(n);
+    m = std::move(n);
   }
 
   Index new_vertex(const Point& p)

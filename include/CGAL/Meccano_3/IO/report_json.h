@@ -91,12 +91,9 @@ inline void write_json(Json_writer& w, const char* key, const Untangling_report&
     .end_object();
 }
 
-/// \ingroup PkgMeccano3IO
-/// Every figure of a run of `meccano_mesh_3()`.
-inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
+// The parts of the report of `meccano_mesh_3()`.
+inline void write_meccano_json(Json_writer& w, const Meccano_result& r)
 {
-  w.begin_object(key).value("status", error_name(r.status)).value("message", r.message);
-  write_json(w, "input", r.input);
   const Meccano_placement& p = r.placement;
   w.begin_object("meccano")
     .values("center", p.center)
@@ -120,6 +117,10 @@ inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
       .value("seconds", a.seconds)
       .end_object();
   w.end_array();
+}
+
+inline void write_partition_json(Json_writer& w, const Meccano_result& r)
+{
   const Partition_report& q = r.partition;
   w.begin_object("partition")
     .value("status", error_name(q.status))
@@ -143,6 +144,33 @@ inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
     .value("non_positive_triangles", f.non_positive_triangles)
     .value("min_parameter_area", f.min_parameter_area)
     .end_object();
+}
+
+inline void write_global_untangling_json(Json_writer& w, const std::vector<Global_untangling_report>& reports)
+{
+  w.begin_array("global_untangling");
+  for(const Global_untangling_report& g : reports)
+    w.begin_object()
+      .value("free_vertices", g.free_vertices)
+      .value("tetrahedra", g.tetrahedra)
+      .value("inverted_before", g.inverted_before)
+      .value("inverted_after", g.inverted_after)
+      .value("solves", g.solves)
+      .value("iterations", g.iterations)
+      .value("min_determinant", g.min_determinant)
+      .value("seconds", g.seconds)
+      .end_object();
+  w.end_array();
+}
+
+/// \ingroup PkgMeccano3IO
+/// Every figure of a run of `meccano_mesh_3()`.
+inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
+{
+  w.begin_object(key).value("status", error_name(r.status)).value("message", r.message);
+  write_json(w, "input", r.input);
+  write_meccano_json(w, r);
+  write_partition_json(w, r);
   const Surface_refinement_report& s = r.refinement;
   w.begin_object("refinement")
     .value("tolerance", r.tolerance)
@@ -159,19 +187,7 @@ inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
     .value("inverted_after_optimization", r.inverted_after_optimization);
   write_json(w, "untangling_fixed_boundary", r.untangling);
   write_json(w, "optimization_sliding_boundary", r.sliding);
-  w.begin_array("global_untangling");
-  for(const Global_untangling_report& g : r.global_untangling)
-    w.begin_object()
-      .value("free_vertices", g.free_vertices)
-      .value("tetrahedra", g.tetrahedra)
-      .value("inverted_before", g.inverted_before)
-      .value("inverted_after", g.inverted_after)
-      .value("solves", g.solves)
-      .value("iterations", g.iterations)
-      .value("min_determinant", g.min_determinant)
-      .value("seconds", g.seconds)
-      .end_object();
-  w.end_array();
+  write_global_untangling_json(w, r.global_untangling);
   w.value("repair_rounds", r.repair_rounds).value("repaired_tetrahedra", r.repaired_tetrahedra);
   w.value("tetrahedra", r.tetrahedra)
     .value("vertices", r.vertices)

@@ -130,19 +130,7 @@ public:
     if(!place(surface)) return result.status;
     const Meccano_result placed = result;
     const Meccano_placement along_faces = placement_along_faces(surface, placed.placement);
-    auto boxes = [&](const Meccano_placement& p) {
-      return settings_.cubes ? std::vector<std::array<unsigned, 3>>{*settings_.cubes}
-                             : meccano_candidates(p.extents, settings_.box_elongation, settings_.meccano_attempts);
-    };
-    const std::vector<std::array<unsigned, 3>> by_flow = boxes(placed.placement),
-                                                by_normals = along_faces.aligned_area >= settings_.face_alignment
-                                                               ? boxes(along_faces)
-                                                               : std::vector<std::array<unsigned, 3>>{};
-    std::vector<std::pair<std::array<unsigned, 3>, bool>> candidates; // the cells, and whether by normals
-    for(std::size_t i = 0; i < std::max(by_flow.size(), by_normals.size()); ++i) {
-      if(i < by_normals.size()) candidates.emplace_back(by_normals[i], true);
-      if(i < by_flow.size()) candidates.emplace_back(by_flow[i], false);
-    }
+    const auto candidates = meccanos_to_try(placed.placement, along_faces);
     std::vector<Meccano_attempt> attempts;
     bool kept = false;
     std::size_t reported = 0; // the attempt kept
@@ -189,17 +177,7 @@ public:
                          attempt.status == Error_code::INVERTED_TETRAHEDRA || (valid && quality < settings_.retry_quality);
       attempts.push_back({cubes, normals, attempt.status, attempt.message, quality,
                           std::chrono::duration<double>(Clock::now() - start).count()});
-      // The first attempt, a valid mesh better than the one kept, or while none is valid, the failure
-      // that went furthest (a later stage, or fewer tetrahedra left inverted): its figures are the
-      // report's.
-      const auto further = [&] {
-        if(result.status == Error_code::SUCCESS || !retry) return false;
-        if(attempt.status != result.status) return attempt.status > result.status;
-        return attempt.status == Error_code::INVERTED_TETRAHEDRA &&
-               attempt.inverted_after_optimization < result.inverted_after_optimization;
-      };
-      if(!kept || (valid && (result.status != Error_code::SUCCESS || quality > result.sliding.min_quality_after)) ||
-         (!valid && further())) {
+      if(!kept || better(attempt, result, retry)) {
         result = std::move(attempt);
         reported = attempts.size() - 1;
         map = std::move(attempt_map);
@@ -219,6 +197,41 @@ public:
   }
 
 private:
+  // The meccanos to try, each with whether its patches are labelled by the normals: the given box,
+  // or `meccano_candidates()` for the flowed sphere's placement and, for a solid whose faces lie
+  // along three directions, for the placement `along_faces`, the two interleaved (those first).
+  std::vector<std::pair<std::array<unsigned, 3>, bool>> meccanos_to_try(const Meccano_placement& placed,
+                                                                        const Meccano_placement& along_faces) const
+  {
+    auto boxes = [&](const Meccano_placement& p) {
+      return settings_.cubes ? std::vector<std::array<unsigned, 3>>{*settings_.cubes}
+                             : meccano_candidates(p.extents, settings_.box_elongation, settings_.meccano_attempts);
+    };
+    const std::vector<std::array<unsigned, 3>> by_flow = boxes(placed),
+                                                by_normals = along_faces.aligned_area >= settings_.face_alignment
+                                                               ? boxes(along_faces)
+                                                               : std::vector<std::array<unsigned, 3>>{};
+    std::vector<std::pair<std::array<unsigned, 3>, bool>> candidates;
+    for(std::size_t i = 0; i < std::max(by_flow.size(), by_normals.size()); ++i) {
+      if(i < by_normals.size()) candidates.emplace_back(by_normals[i], true);
+      if(i < by_flow.size()) candidates.emplace_back(by_flow[i], false);
+    }
+    return candidates;
+  }
+
+  // Whether `attempt` replaces the one `kept`: a valid mesh better than it, or while none is valid,
+  // the failure that went furthest (a later stage, or fewer tetrahedra left inverted), whose figures
+  // are then the report's. `retry`: the attempt's failure or quality calls for another meccano.
+  static bool better(const Meccano_result& attempt, const Meccano_result& kept, bool retry)
+  {
+    if(attempt.status == Error_code::SUCCESS)
+      return kept.status != Error_code::SUCCESS || attempt.sliding.min_quality_after > kept.sliding.min_quality_after;
+    if(kept.status == Error_code::SUCCESS || !retry) return false;
+    if(attempt.status != kept.status) return attempt.status > kept.status;
+    return attempt.status == Error_code::INVERTED_TETRAHEDRA &&
+           attempt.inverted_after_optimization < kept.inverted_after_optimization;
+  }
+
   template <class F>
   double timed(F f)
   {

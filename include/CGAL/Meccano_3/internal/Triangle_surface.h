@@ -26,7 +26,6 @@ struct Triangle_surface
   std::vector<std::uint32_t> opposite;     // per halfedge
   std::vector<std::uint32_t> out_halfedge; // per vertex, one halfedge leaving it
 
-  std::size_t number_of_faces() const { return triangles.size(); }
   static std::uint32_t face(std::uint32_t h) { return h / 3; }
   static std::uint32_t next(std::uint32_t h) { return h - h % 3 + (h % 3 + 1) % 3; }
   static std::uint32_t prev(std::uint32_t h) { return h - h % 3 + (h % 3 + 2) % 3; }

@@ -19,7 +19,6 @@ namespace internal {
 inline int face_axis(int face) { return (face - 1) / 2; }
 inline int face_side(int face) { return face % 2; } // 1 for the face at coordinate 1
 inline int face_id(int axis, int side) { return 2 * axis + (side ? 1 : 2); }
-inline int opposite_face(int face) { return face % 2 ? face + 1 : face - 1; }
 inline bool faces_adjacent(int f, int g) { return face_axis(f) != face_axis(g); }
 
 // Twice the signed area of the triangle (p, q, r) of cube points, in the two coordinates of `face`.
@@ -82,16 +81,6 @@ inline const std::array<Cube_edge, 12>& cube_edges()
     return e;
   }();
   return edges;
-}
-
-// The index of the edge joining two adjacent faces.
-inline int edge_of_faces(int f, int g)
-{
-  const auto& edges = cube_edges();
-  for(int k = 0; k < 12; ++k)
-    if((edges[k].face[0] == f && edges[k].face[1] == g) || (edges[k].face[0] == g && edges[k].face[1] == f))
-      return k;
-  return -1;
 }
 
 } // namespace internal

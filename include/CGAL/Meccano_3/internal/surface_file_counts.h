@@ -138,38 +138,45 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
   return true;
 }
 
-// PLY, after its first line: the header's elements must fit in the file, a vertex's x, y and z must
-// be floating-point (the reader casts them so, unchecked), and every list's length must fit in what
-// is left of the file.
-inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& why)
+// A PLY header: each element's name, count and properties.
+struct Ply_property
 {
-  struct Property
-  {
-    int bytes = 0;      // of a scalar, or of a list's items (0: a type the reader refuses)
-    int count_bytes = 0; // of a list's length; 0 for a scalar
-    bool signed_count = false;
-  };
-  auto type_bytes = [](const std::string& type) {
-    for(const auto& [name, size] : std::vector<std::pair<const char*, int>>{
-          {"char", 1}, {"int8", 1}, {"uchar", 1}, {"uint8", 1}, {"short", 2}, {"int16", 2}, {"ushort", 2},
-          {"uint16", 2}, {"int", 4}, {"int32", 4}, {"uint", 4}, {"uint32", 4}, {"float", 4}, {"float32", 4},
-          {"double", 8}, {"float64", 8}})
-      if(type == name) return size;
-    return 0;
-  };
-  std::vector<std::pair<std::string, double>> elements; // for the header's message, and the counts
+  int bytes = 0;       // of a scalar, or of a list's items (0: a type the reader refuses)
+  int count_bytes = 0; // of a list's length; 0 for a scalar
+  bool signed_count = false;
+};
+struct Ply_header
+{
+  std::string format;
+  std::vector<std::pair<std::string, double>> elements; // for the messages, and the counts
   std::vector<std::string> names;
-  std::vector<std::vector<Property>> properties;
-  std::vector<int> numbers;
-  std::string format, line, element;
-  // Read as CGAL's reader does: the second line is the format whatever its first word, the header
-  // ends at a line whose first word is end_header.
+  std::vector<std::vector<Ply_property>> properties;
+  std::vector<int> numbers; // per element, how many numbers a record has at least
+};
+
+inline int ply_type_bytes(const std::string& type)
+{
+  for(const auto& [name, size] : std::vector<std::pair<const char*, int>>{
+        {"char", 1}, {"int8", 1}, {"uchar", 1}, {"uint8", 1}, {"short", 2}, {"int16", 2}, {"ushort", 2},
+        {"uint16", 2}, {"int", 4}, {"int32", 4}, {"uint", 4}, {"uint32", 4}, {"float", 4}, {"float32", 4},
+        {"double", 8}, {"float64", 8}})
+    if(type == name) return size;
+  return 0;
+}
+
+// The PLY header after its first line, read as CGAL's reader does: the second line is the format
+// whatever its first word, the header ends at a line whose first word is end_header. False (and
+// `why`) for what that reader would take wrongly: a negative count, a property before any element,
+// a vertex coordinate not of a floating-point type (it casts them so, unchecked).
+inline bool read_ply_header(std::istream& in, Ply_header& h, std::string& why)
+{
+  std::string line, element;
   for(int number = 2; std::getline(in, line); ++number) {
     std::istringstream fields(line);
     std::string key, name;
     fields >> key;
     if(number == 2) {
-      fields >> format;
+      fields >> h.format;
     } else if(key == "end_header") {
       break;
     } else if(key == "element") {
@@ -180,29 +187,29 @@ inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& 
           return false;
         }
         element = name;
-        elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
-        names.push_back(name);
-        properties.emplace_back();
-        numbers.push_back(0);
+        h.elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
+        h.names.push_back(name);
+        h.properties.emplace_back();
+        h.numbers.push_back(0);
       }
     } else if(key == "property") {
-      if(numbers.empty()) { // CGAL's reader would add it to the last element of none
+      if(h.numbers.empty()) { // CGAL's reader would add it to the last element of none
         why = "its header has a property before any element";
         return false;
       }
-      ++numbers.back(); // a list counts once: its length is at least a number
+      ++h.numbers.back(); // a list counts once: its length is at least a number
       std::string type, count_type, item_type;
       fields >> type;
-      Property p;
+      Ply_property p;
       if(type == "list") {
         fields >> count_type >> item_type;
-        p.count_bytes = type_bytes(count_type);
+        p.count_bytes = ply_type_bytes(count_type);
         p.signed_count = count_type.find('u') == std::string::npos;
-        p.bytes = p.count_bytes ? type_bytes(item_type) : 0;
+        p.bytes = p.count_bytes ? ply_type_bytes(item_type) : 0;
       } else {
-        p.bytes = type_bytes(type);
+        p.bytes = ply_type_bytes(type);
       }
-      properties.back().push_back(p);
+      h.properties.back().push_back(p);
       fields >> name;
       const bool coordinate = (element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z");
       if(coordinate && type != "float" && type != "float32" && type != "double" && type != "float64") {
@@ -211,23 +218,27 @@ inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& 
       }
     }
   }
-  const bool binary = format != "ascii";
-  if(!elements_fit(elements, numbers, binary ? 1. : 2., bytes, why)) return false;
-  // The records, walked as the reader reads them, each list's length checked before it is skipped.
-  const bool big_endian = format == "binary_big_endian";
+  return true;
+}
+
+// The PLY records after the header `h`, walked as the reader reads them: each list's length must
+// fit in what is left of the file (checked before the list is skipped).
+inline bool ply_records_fit(std::istream& in, const Ply_header& h, std::uintmax_t bytes, std::string& why)
+{
+  const bool binary = h.format != "ascii", big_endian = h.format == "binary_big_endian";
   std::string token;
-  for(std::size_t e = 0; e < elements.size(); ++e) {
-    const auto& ps = properties[e];
-    if(std::any_of(ps.begin(), ps.end(), [](const Property& p) { return p.bytes == 0; })) return true; // the reader refuses
-    const bool lists = std::any_of(ps.begin(), ps.end(), [](const Property& p) { return p.count_bytes > 0; });
+  for(std::size_t e = 0; e < h.elements.size(); ++e) {
+    const auto& ps = h.properties[e];
+    if(std::any_of(ps.begin(), ps.end(), [](const Ply_property& p) { return p.bytes == 0; })) return true; // the reader refuses
+    const bool lists = std::any_of(ps.begin(), ps.end(), [](const Ply_property& p) { return p.count_bytes > 0; });
     if(binary && !lists) { // fixed-size records
       std::streamsize record = 0;
-      for(const Property& p : ps) record += p.bytes;
-      in.ignore(record * std::streamsize(elements[e].second));
+      for(const Ply_property& p : ps) record += p.bytes;
+      in.ignore(record * std::streamsize(h.elements[e].second));
       continue;
     }
-    for(double k = 0; k < elements[e].second; ++k)
-      for(const Property& p : ps) {
+    for(double k = 0; k < h.elements[e].second; ++k)
+      for(const Ply_property& p : ps) {
         double n = 1;
         if(binary) {
           if(p.count_bytes && !read_integer(in, p.count_bytes, big_endian, p.signed_count, n))
@@ -240,7 +251,7 @@ inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& 
           if(binary) in.ignore(p.bytes);
           continue;
         }
-        if(!length_fits(names[e] + " " + count_text(k) + "'s list", n, binary ? p.bytes : 2., bytes_left(in, bytes), why))
+        if(!length_fits(h.names[e] + " " + count_text(k) + "'s list", n, binary ? p.bytes : 2., bytes_left(in, bytes), why))
           return false;
         if(binary) {
           in.ignore(std::streamsize(n) * p.bytes);
@@ -250,6 +261,15 @@ inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& 
       }
   }
   return true;
+}
+
+// PLY, after its first line: the header's elements must fit in the file, a vertex's x, y and z must
+// be floating-point, and every list's length must fit in what is left of the file.
+inline bool ply_counts_fit(std::istream& in, std::uintmax_t bytes, std::string& why)
+{
+  Ply_header h;
+  return read_ply_header(in, h, why) && elements_fit(h.elements, h.numbers, h.format != "ascii" ? 1. : 2., bytes, why) &&
+         ply_records_fit(in, h, bytes, why);
 }
 
 // Whether an OFF or PLY file announces only what CGAL's readers take safely (see above). Other
