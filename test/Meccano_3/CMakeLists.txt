@@ -28,13 +28,17 @@ function(meccano_add_test name)
   target_link_libraries(${name} PRIVATE CGAL::Meccano_3 GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   string(REPLACE ";" "\\;" models "${MECCANO_GENUS_ZERO_MODELS}")
-  target_compile_definitions(${name} PRIVATE MECCANO_DATA_DIR="${MECCANO_DATA_DIR}"
+  # The data set's folder relative to the test's (the environment gives the absolute one): no path
+  # of the build tree in the compiled objects, so that ccache serves a clone anywhere.
+  file(RELATIVE_PATH data_dir "${CMAKE_CURRENT_BINARY_DIR}" "${MECCANO_DATA_DIR}")
+  target_compile_definitions(${name} PRIVATE MECCANO_DATA_DIR="${data_dir}"
                                              "MECCANO_GENUS_ZERO_MODELS=\"${models}\"")
+  set(environment ENVIRONMENT "MECCANO_DATA_DIR=${MECCANO_DATA_DIR}")
   if(ARG_LARGE)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${ARG_LARGE}" PROPERTIES LABELS "${name}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${ARG_LARGE}" PROPERTIES LABELS "large")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${ARG_LARGE}" PROPERTIES LABELS "${name}" ${environment})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${ARG_LARGE}" PROPERTIES LABELS "large" ${environment})
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${name}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${name}" ${environment})
   endif()
 endfunction()
 
@@ -179,6 +183,7 @@ endif()
 # The examples run (on CGAL's data set, extracted into the build tree).
 foreach(example mesh_a_file named_parameters volume_parametrization untangle_a_mesh adaptive_refinement)
   add_test(NAME example_${example} COMMAND ${example} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example_${example} PROPERTIES ENVIRONMENT "CGAL_DATA_DIR=${CMAKE_BINARY_DIR}/data")
   set_tests_properties(example_${example} PROPERTIES LABELS example)
 endforeach()
 

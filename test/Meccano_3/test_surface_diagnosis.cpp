@@ -3,7 +3,7 @@
 //
 // The input check: verdicts and figures on generated shapes and on CGAL's real bad inputs.
 
-#include "generated_shapes.h"
+#include "meccano_test_data.h"
 
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 #include <CGAL/Surface_mesh.h>
@@ -37,7 +37,7 @@ Surface_diagnosis diagnose(const Soup& s)
 
 Surface_diagnosis diagnose_file(const std::string& name, Mesh& out)
 {
-  return CGAL::Meccano_3::diagnose_surface_file(std::string(MECCANO_DATA_DIR) + "/" + name, out);
+  return CGAL::Meccano_3::diagnose_surface_file(data_path(name), out);
 }
 
 Soup reversed(Soup s)

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <cctype>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,7 +24,14 @@ namespace meccano_test {
 
 using Mesh = CGAL::Surface_mesh<Point>;
 
-inline std::string data_path(const std::string& name) { return std::string(MECCANO_DATA_DIR) + "/" + name; }
+// The data set's folder: the environment's MECCANO_DATA_DIR (ctest sets it), else MECCANO_DATA_DIR,
+// relative to the test's folder, so that the compiled tests do not depend on where the build tree
+// is (a compiler cache then serves any clone).
+inline std::string data_path(const std::string& name)
+{
+  const char* dir = std::getenv("MECCANO_DATA_DIR");
+  return std::string(dir && *dir ? dir : MECCANO_DATA_DIR) + "/" + name;
+}
 
 inline std::vector<std::string> genus_zero_models()
 {
