@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -354,6 +355,38 @@ TEST(SurfaceDiagnosis, LengthsBeyondTheFileRefusedBeforeReading)
                   std::string::npos) << d.message;
       }
     }
+}
+
+// CGAL's text OFF reader reads normals, texture coordinates and colours past a line's numbers (found
+// by the fuzzer: a COFF whose points have a colour, then none, read beyond the line's numbers). A
+// point's line needs its format's numbers, and a coloured OFF as many colour numbers on every line
+// (0, 1, 3 or 4); the same files with sound lines are read.
+TEST(SurfaceDiagnosis, OffLinesShortOfTheirNumbersRefusedBeforeReading)
+{
+  const std::string faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  auto off = [&](const std::string& keyword, const std::array<std::string, 4>& points, const std::string& f) {
+    return keyword + "\n4 4 0\n" + points[0] + "\n" + points[1] + "\n" + points[2] + "\n" + points[3] + "\n" + f;
+  };
+  const std::array<std::string, 4> plain{"0 0 0", "1 0 0", "0 1 0", "0 0 1"};
+  const std::array<std::string, 4> coloured{"0 0 0 1 0 0", "1 0 0 0 1 0", "0 1 0 0 0 1", "0 0 1 1 1 1"};
+  EXPECT_EQ(diagnose_bytes("plain.off", off("OFF", plain, faces)).status, Error_code::SUCCESS);
+  EXPECT_EQ(diagnose_bytes("coloured.off", off("COFF", coloured, faces)).status, Error_code::SUCCESS);
+  EXPECT_EQ(diagnose_bytes("uncoloured.off", off("COFF", plain, faces)).status, Error_code::SUCCESS);
+  EXPECT_EQ(diagnose_bytes("face_colours.off", off("COFF", plain, "3 0 2 1 4\n3 0 1 3 5\n3 0 3 2 6\n3 1 2 3 7\n")).status,
+            Error_code::SUCCESS);
+  const std::array<std::string, 4> some{"0 0 0 1 0 0", "1 0 0 0 1 0", "0 1 0", "0 0 1 1 1 1"};
+  const Surface_diagnosis mixed = diagnose_bytes("mixed.off", off("COFF", some, faces));
+  EXPECT_EQ(mixed.status, Error_code::UNREADABLE_INPUT);
+  EXPECT_NE(mixed.message.find("point 2 has 0 colour numbers"), std::string::npos) << mixed.message;
+  const Surface_diagnosis two = diagnose_bytes("two.off", off("COFF", plain, "3 0 2 1 1 1\n3 0 1 3 1 1\n3 0 3 2 1 1\n3 1 2 3 1 1\n"));
+  EXPECT_NE(two.message.find("face 0 has 2 colour numbers"), std::string::npos) << two.message;
+  const Surface_diagnosis index = diagnose_bytes("index.off", off("COFF", plain, "3 0 2 1 400\n3 0 1 3 5\n3 0 3 2 6\n3 1 2 3 7\n"));
+  EXPECT_NE(index.message.find("face 0's colour index is not one of the 149"), std::string::npos) << index.message;
+  const std::array<std::string, 4> short_normals{"0 0 0 0 0 1", "1 0 0 0 0 1", "0 1 0", "0 0 1 0 0 1"};
+  const Surface_diagnosis normals = diagnose_bytes("normals.off", off("NOFF", short_normals, faces));
+  EXPECT_EQ(normals.status, Error_code::UNREADABLE_INPUT);
+  EXPECT_NE(normals.message.find("point 2 has 3 numbers, fewer than the 6 its format needs"), std::string::npos)
+    << normals.message;
 }
 
 TEST(SurfaceDiagnosis, MeshInputGoesThroughTheSameCheck)

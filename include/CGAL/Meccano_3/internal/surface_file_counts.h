@@ -66,6 +66,44 @@ inline bool read_integer(std::istream& in, int size, bool big_endian, bool is_si
   return true;
 }
 
+// The numbers of a text OFF line as CGAL's reader takes them: up to a '#', while they read as numbers.
+inline std::vector<double> off_line_numbers(const std::string& text)
+{
+  std::istringstream fields(text.substr(0, text.find('#')));
+  std::vector<double> numbers;
+  for(double d; fields >> d;) numbers.push_back(d);
+  return numbers;
+}
+
+// CGAL's text OFF reader reads a point's normal and texture coordinates from the numbers of its line
+// unchecked, and once a point (a face) of a coloured OFF had a colour, a colour after every point
+// (face), unchecked too: so a point's line needs its `needed` numbers, and the colours past them
+// (`colours`: whether the keyword has a C) must be as many on every line, 0, 1 (an index into its
+// map of 149 colours), 3 or 4. `colour_count` is the lines' count so far, -1 before the first.
+inline bool off_line_fits(const std::vector<double>& numbers, double needed, bool colours, const std::string& what,
+                          double& colour_count, std::string& why)
+{
+  const double n = double(numbers.size());
+  if(n < needed) {
+    why = what + " has " + count_text(n) + " numbers, fewer than the " + count_text(needed) + " its format needs";
+    return false;
+  }
+  if(!colours) return true;
+  const double c = n - needed;
+  if(colour_count < 0) colour_count = c;
+  if(c != colour_count || (c != 0 && c != 1 && c != 3 && c != 4)) {
+    why = what + " has " + count_text(c) + " colour numbers (0, 1, 3 or 4, as many on every line; the first had " +
+          count_text(colour_count) + ")";
+    return false;
+  }
+  const double index = c == 1 ? numbers[std::size_t(needed)] : 0.;
+  if(!(index >= 0 && index < 149 && index == std::floor(index))) {
+    why = what + "'s colour index is not one of the 149 of the OFF colour map";
+    return false;
+  }
+  return true;
+}
+
 // OFF, after its keyword (`prefix` is what comes before "OFF": ST, C, N, 4, n) and the rest of its
 // line, `rest_of_line`.
 inline bool off_counts_fit(std::istream& in, const std::string& prefix, const std::string& rest_of_line,
@@ -125,14 +163,29 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
   // count cannot exceed half the bytes left.
   std::string text;
   if(!from_line) std::getline(in, text);
+  const int w = prefix.find('4') != std::string::npos;
+  const bool colours = prefix.find('C') != std::string::npos;
+  const double needed = (3 + w) * (prefix.find('N') != std::string::npos ? 2 : 1) +
+                        (prefix.compare(0, 2, "ST") == 0 ? 2 + w : 0);
+  const bool dimensioned = prefix.find('n') != std::string::npos; // not read by CGAL: it says so
+  double point_colours = -1, face_colours = -1;
   for(double k = 0; k < counts[0] && std::getline(in, text);)
-    if(text.find_first_not_of(" \t\r") != std::string::npos && text[text.find_first_not_of(" \t\r")] != '#') ++k;
+    if(text.find_first_not_of(" \t\r") != std::string::npos && text[text.find_first_not_of(" \t\r")] != '#') {
+      if(!dimensioned &&
+         !off_line_fits(off_line_numbers(text), needed, colours, "point " + count_text(k), point_colours, why))
+        return false;
+      ++k;
+    }
   for(double f = 0; f < counts[1] && std::getline(in, text);) {
-    std::istringstream fields(text);
-    double n = 0;
-    if(!(fields >> n)) continue; // an empty or comment line
+    const std::vector<double> numbers = off_line_numbers(text);
+    if(numbers.empty()) continue; // an empty or comment line
+    const double n = numbers[0];
     const double left = in.tellg() < 0 ? double(text.size()) : bytes_left(in, bytes) + double(text.size()) + 1;
     if(!length_fits("face " + count_text(f), n, 2., left, why)) return false;
+    // A face short of indices is refused by the reader before its colour.
+    if(!dimensioned && double(numbers.size()) >= n + 1 &&
+       !off_line_fits(numbers, n + 1, colours, "face " + count_text(f), face_colours, why))
+      return false;
     ++f;
   }
   return true;
