@@ -100,7 +100,8 @@ struct Mesh_options
 };
 
 // Meshes the accepted `surface` with the GIL released, and gives the mesh as arrays.
-py::dict mesh_surface(const Surface& surface, const Mesh_options& o)
+// `surface` is the output of the accepted `diagnosis`: the library does not check it again.
+py::dict mesh_surface(const Surface& surface, const M3::Surface_diagnosis& diagnosis, const Mesh_options& o)
 {
   using C3T3 = M3::Default_mesh_complex_3<K>::type;
   C3T3 c3t3;
@@ -126,7 +127,8 @@ py::dict mesh_surface(const Surface& surface, const Mesh_options& o)
                                     .repair_rounds(o.repair_rounds)
                                     .max_work(o.max_work)
                                     .boundary_sliding(o.boundary_sliding)
-                                    .cell_size(o.size.value_or(std::numeric_limits<double>::infinity())));
+                                    .cell_size(o.size.value_or(std::numeric_limits<double>::infinity()))
+                                    .input_diagnosis(diagnosis));
     if(result.success()) {
       boost::unordered_map<C3T3::Vertex_handle, std::uint32_t> index;
       M3::c3t3_to_tetrahedron_soup(c3t3, soup, &index);
@@ -195,7 +197,7 @@ py::dict mesh_arrays(const Array<double>& vertices, const Array<std::int64_t>& f
   Surface surface;
   const M3::Surface_diagnosis diagnosis = M3::diagnose_polygon_soup(points, polygons, surface);
   if(!diagnosis.accepted()) raise(diagnosis.status, diagnosis.message);
-  return mesh_surface(surface, o);
+  return mesh_surface(surface, diagnosis, o);
 }
 
 py::dict mesh_file(const std::string& path, const Mesh_options& o)
@@ -203,7 +205,7 @@ py::dict mesh_file(const std::string& path, const Mesh_options& o)
   Surface surface;
   const M3::Surface_diagnosis diagnosis = M3::diagnose_surface_file(path, surface);
   if(!diagnosis.accepted()) raise(diagnosis.status, path + ": " + diagnosis.message);
-  return mesh_surface(surface, o);
+  return mesh_surface(surface, diagnosis, o);
 }
 
 // Untangles and smooths `points` (moved in a copy) with the vertices where `fixed` is true held.

@@ -37,7 +37,7 @@ int main(int argc, char** argv)
     return 1;
   }
   M3::Meccano_mesh_3<K> mesh;
-  const M3::Meccano_result built = mesh.build(surface);
+  const M3::Meccano_result built = mesh.build(surface, M3::parameters::input_diagnosis(diagnosis));
   if(!built.success()) {
     std::cerr << input << ": " << built.message << "\n";
     return 1;

@@ -1,11 +1,7 @@
 // Copyright (c) 2026 The Meccano_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// meccano_mesh_3: the command-line front end of the package.
-//   meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--msh OUT.msh] [--tetgen PREFIX]
-//                  [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv]
-//                  [--tolerance ABS | --relative-tolerance REL] [--size H] [--stats OUT.json]
-//                  [--patches OUT.ply] [--flattened OUT.off] [--cubes N0,N1,N2] [--threads N] [--quiet] [--check]
+// meccano_mesh_3: the command-line front end of the package (its options: `usage` below).
 // Exit status: 0 success, 2 usage error, 3 unreadable input, 4 input refused, 5 meshing failed (or an
 // output could not be written), 128 + the signal when SIGINT, SIGTERM or SIGHUP stopped it.
 
@@ -34,6 +30,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -62,7 +59,7 @@ struct Options
   std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds;
   std::optional<std::array<int, 3>> cubes;
   int threads = 0;
-  bool quiet = false, check = false, no_sliding = false;
+  bool quiet = false, check = false, no_sliding = false, hausdorff = false;
 };
 
 // A default as the library's constant reads (0.001, not 0.001000).
@@ -80,7 +77,7 @@ const std::string usage = std::string() +
   "                      [--tolerance ABS | --relative-tolerance REL] [--size H] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
   "                      [--repair-rounds R] [--max-work W] [--no-sliding] [--cubes N0,N1,N2]\n"
-  "                      [--max-memory GIB] [--threads N] [--quiet] [--check]\n"
+  "                      [--max-memory GIB] [--threads N] [--hausdorff] [--quiet] [--check]\n"
   "  INPUT                  closed genus-zero surface (OFF, OBJ, STL, PLY, ...)\n"
   "  -o OUT.mesh            the tetrahedral mesh (Medit), boundary triangles referenced by cube face id\n"
   "  --vtu OUT.vtu          the mesh for ParaView, with per-cell quality and per-vertex cube point\n"
@@ -111,6 +108,8 @@ const std::string usage = std::string() +
   "  --max-memory GIB       stop before the mesh would need more memory than this many GiB (default: three\n"
   "                         quarters of the machine's memory)\n"
   "  --threads N            number of threads (default: all cores)\n"
+  "  --hausdorff            measure the two-sided Hausdorff distance between the mesh boundary and the\n"
+  "                         input (the tolerance holds by construction: the distance is below it)\n"
   "  --quiet                no progress lines\n"
   "  --check                only check the input and print the report\n";
 
@@ -143,6 +142,7 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
       error.clear();
       return std::nullopt;
     } else if(a == "--check") o.check = true;
+    else if(a == "--hausdorff") o.hausdorff = true;
     else if(a == "--quiet") o.quiet = true;
     else if(a == "--no-sliding") o.no_sliding = true;
     else if(a == "-o" || a == "--vtu" || a == "--msh" || a == "--tetgen" || a == "--parametrization" ||
@@ -346,8 +346,13 @@ int run(int argc, char** argv)
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
 #endif
 
+  const auto start = std::chrono::steady_clock::now();
+  auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   Surface surface;
   const M3::Surface_diagnosis diagnosis = M3::diagnose_surface_file(o.input, surface);
+  const double check_seconds = seconds_since(start);
   if(stop_signal) return stopped_by_signal();
   if(!diagnosis.accepted()) {
     print_diagnosis(std::cerr, o.input, diagnosis);
@@ -381,16 +386,17 @@ int run(int argc, char** argv)
               .cell_size(o.size.value_or(std::numeric_limits<double>::infinity()))
               .boundary_sliding(!o.no_sliding)
               .stop_requested([] { return stop_signal != 0; })
+              .input_diagnosis(diagnosis) // checked above: not again
               .max_memory(o.max_memory_gib ? *o.max_memory_gib * double(1u << 30)
                                            : M3::defaults::memory_fraction * M3::internal::usable_memory());
-  if(!o.quiet) std::fprintf(stderr, "meccano_mesh_3 %s\n", o.input.c_str());
+  if(!o.quiet) std::fprintf(stderr, "meccano_mesh_3 %s\n  %-17s %7.3f s\n", o.input.c_str(), "read and check", check_seconds);
   const M3::Meccano_result result =
     o.cubes ? CGAL::meccano_mesh_3(surface, c3t3, np.meccano_cubes(*o.cubes)) : CGAL::meccano_mesh_3(surface, c3t3, np);
   if(stop_signal) return stopped_by_signal();
   M3::IO::Output_files files;
   auto write_stats = [&](std::ostream& out, const double* hausdorff) {
     M3::IO::Json_writer json(out);
-    json.begin_object().value("input", o.input);
+    json.begin_object().value("input", o.input).value("read_and_check_seconds", check_seconds);
     M3::IO::write_json(json, "result", result);
     if(hausdorff)
       json.value("hausdorff_distance", *hausdorff).value("hausdorff_relative", *hausdorff / result.bounding_box_diagonal);
@@ -407,14 +413,21 @@ int run(int argc, char** argv)
     return M3::exit_status(result.status);
   }
 
-  // The mesh as a soup (the C3T3's order), its parametrization, and the distance to the input.
-  run_phase = "while measuring the distance to the input";
+  // The mesh as a soup (the C3T3's order), its parametrization, and the distance to the input if asked.
+  const auto write_start = std::chrono::steady_clock::now();
   M3::Tetrahedron_soup<K::Point_3> soup, cube;
   boost::unordered_map<C3T3::Vertex_handle, std::uint32_t> index;
   M3::c3t3_to_tetrahedron_soup(c3t3, soup, &index);
   cube = soup;
   for(const auto& [v, i] : index) cube.points[i] = cube_of.at(v);
-  const double hausdorff = M3::two_sided_Hausdorff_distance(soup.points, soup.boundary_triangles, surface, 20000);
+  std::optional<double> hausdorff;
+  double measure_seconds = 0;
+  if(o.hausdorff) {
+    run_phase = "while measuring the distance to the input";
+    const auto measure_start = std::chrono::steady_clock::now();
+    hausdorff = M3::two_sided_Hausdorff_distance(soup.points, soup.boundary_triangles, surface, 20000);
+    measure_seconds = seconds_since(measure_start);
+  }
   std::vector<M3::Surface_location> locations;
   if(!o.vtu_file.empty() || !o.correspondence_file.empty()) locations = M3::boundary_locations(soup, surface);
 
@@ -455,34 +468,47 @@ int run(int argc, char** argv)
     return M3::IO::write_patches_ply(out, map.surface_points(), map.triangles(), map.patches());
   });
   write(o.flattened_file, [&](std::ostream& out) { return M3::IO::write_off(out, map.cube_points(), map.triangles()); });
-  write(o.stats_file, [&](std::ostream& out) { return write_stats(out, &hausdorff); });
+  write(o.stats_file, [&](std::ostream& out) { return write_stats(out, hausdorff ? &*hausdorff : nullptr); });
   if(stop_signal) return stopped_by_signal();
   if(!(written && files.commit())) {
     std::cerr << "meccano_mesh_3: output_failed: " << files.error() << "; no file written\n";
     return M3::exit_status(M3::Error_code::OUTPUT_FAILED);
   }
 
+  const double write_seconds = seconds_since(write_start) - measure_seconds;
   if(!o.quiet) {
     const M3::Mesh_quality& q = result.quality;
+    char distance[200], distance_seconds[64] = "";
+    if(hausdorff) {
+      std::snprintf(distance, sizeof distance, "two-sided Hausdorff distance to the input %.4g (%.3g)", *hausdorff,
+                    *hausdorff / result.bounding_box_diagonal);
+      std::snprintf(distance_seconds, sizeof distance_seconds, "distance to the input %.2f, ", measure_seconds);
+    }
+    else // the sliding keeps every boundary face within the tolerance by the same measure
+      std::snprintf(distance, sizeof distance,
+                    "met by construction (the refinement's parametric measure, a bound of the two-sided "
+                    "Hausdorff distance: %.4g; --hausdorff measures the distance)",
+                    result.refinement.max_error);
     std::printf(
       "%s: %zu tetrahedra, %zu vertices; %zu boundary triangles and %zu boundary vertices; %d bisection levels; "
       "meccano %s.\n"
       "Inverted tetrahedra: %zu after mapping the boundary, %zu after relocating the inner vertices, %zu after "
       "optimization (%d sweeps with the boundary fixed, %d sliding, %d repair rounds).\n"
       "Mean ratio: min %.3f, mean %.3f; %zu below 0.1, %zu below 0.2, %zu below 0.3. Dihedral angles %.1f to %.1f degrees.\n"
-      "Tolerance %.4g (%.4g of the bounding-box diagonal); two-sided Hausdorff distance to the input %.4g (%.3g).\n"
-      "Seconds: check %.2f, placement %.2f, partition %.2f, face maps %.2f, refinement %.2f, mapping %.2f, "
-      "relocation %.2f, optimization %.2f, output %.2f; total %.2f.\n",
+      "Tolerance %.4g (%.4g of the bounding-box diagonal); %s.\n"
+      "Seconds: read and check %.2f; placement %.2f, partition %.2f, face maps %.2f, refinement %.2f, mapping %.2f, "
+      "relocation %.2f, optimization %.2f, output %.2f (meshing %.2f); %sfiles %.2f; total %.2f.\n",
       o.input.c_str(), result.tetrahedra, result.vertices, result.boundary_triangles, result.boundary_vertices,
       result.levels, meccano_name(result).c_str(), result.inverted_after_mapping, result.inverted_after_relocation, result.inverted_after_optimization,
       result.untangling.sweeps, result.sliding.sweeps, result.repair_rounds, q.min_mean_ratio, q.mean_mean_ratio,
       q.below_0_1, q.below_0_2, q.below_0_3, q.min_dihedral_angle, q.max_dihedral_angle, result.tolerance,
-      result.tolerance / result.bounding_box_diagonal, hausdorff, hausdorff / result.bounding_box_diagonal,
-      result.seconds_of(M3::Meccano_stage::INPUT_CHECK), result.seconds_of(M3::Meccano_stage::PLACEMENT),
+      result.tolerance / result.bounding_box_diagonal, distance,
+      check_seconds, result.seconds_of(M3::Meccano_stage::PLACEMENT),
       result.seconds_of(M3::Meccano_stage::PARTITION), result.seconds_of(M3::Meccano_stage::FACE_MAPS),
       result.seconds_of(M3::Meccano_stage::REFINEMENT), result.seconds_of(M3::Meccano_stage::BOUNDARY_MAPPING),
       result.seconds_of(M3::Meccano_stage::RELOCATION), result.seconds_of(M3::Meccano_stage::OPTIMIZATION),
-      result.seconds_of(M3::Meccano_stage::OUTPUT), result.total_seconds);
+      result.seconds_of(M3::Meccano_stage::OUTPUT), result.total_seconds, distance_seconds, write_seconds,
+      seconds_since(start));
   }
   return 0;
 }

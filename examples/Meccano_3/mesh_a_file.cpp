@@ -31,9 +31,11 @@ int main(int argc, char** argv)
     return 1;
   }
 
-  // One call: the tolerance defaults to 0.001 of the bounding-box diagonal.
+  // One call: the tolerance defaults to 0.001 of the bounding-box diagonal; the surface, checked
+  // above, is not checked again.
   M3::Default_mesh_complex_3<K>::type c3t3;
-  const M3::Meccano_result result = CGAL::meccano_mesh_3(surface, c3t3);
+  const M3::Meccano_result result =
+    CGAL::meccano_mesh_3(surface, c3t3, M3::parameters::input_diagnosis(diagnosis));
   if(!result.success()) {
     std::cerr << input << ": " << result.message << "\n";
     return 1;

@@ -262,6 +262,15 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamType{a callable `bool()`}
     \cgalParamDefault{never stop}
   \cgalParamNEnd
+  \cgalParamNBegin{input_diagnosis}
+    \cgalParamDescription{the accepted diagnosis of `surface` by `Meccano_3::diagnose_surface_file()` or
+      `Meccano_3::diagnose_surface()`, `surface` being the mesh it wrote: the input is then not checked again,
+      only copied (a surface whose counts, triangles, closedness or Euler characteristic do not match the
+      diagnosis gives `INVALID_PARAMETER`; a refused diagnosis gives its own status)}
+    \cgalParamType{`Meccano_3::Surface_diagnosis`}
+    \cgalParamDefault{none: the input is checked}
+    \cgalParamExtra{\pre `surface` is the output of this diagnosis, unchanged}
+  \cgalParamNEnd
   \cgalParamNBegin{visitor}
     \cgalParamDescription{called after every stage with the stage and the figures so far}
     \cgalParamType{a callable `void(Meccano_3::Meccano_stage, const Meccano_3::Meccano_result&)`}

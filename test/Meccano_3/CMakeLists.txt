@@ -150,12 +150,21 @@ endforeach()
 set(MECCANO_CLI_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh)
 add_test(NAME cli_meshes_and_writes_every_output
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
-                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.003;-o;bear.mesh;--vtu;bear.vtu;--msh;bear.msh;--tetgen;bear;--correspondence;bear.csv;--stats;bear.json;--parametrization;bear_cube.mesh;--patches;bear_patches.ply;--flattened;bear_flat.off"
+                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.003;--hausdorff;-o;bear.mesh;--vtu;bear.vtu;--msh;bear.msh;--tetgen;bear;--correspondence;bear.csv;--stats;bear.json;--parametrization;bear_cube.mesh;--patches;bear_patches.ply;--flattened;bear_flat.off"
                  -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=0 after optimization.*Hausdorff distance"
                  "-DPRESENT_FILES=bear.mesh;bear.vtu;bear.msh;bear.node;bear.ele;bear.face;bear.csv;bear.json;bear_cube.mesh;bear_patches.ply;bear_flat.off"
                  -DWORKING_DIRECTORY=${MECCANO_CLI_MESH_DIR}
                  -P ${MECCANO_EXPECT_RUN})
 set_tests_properties(cli_meshes_and_writes_every_output PROPERTIES LABELS cli FIXTURES_SETUP cli_mesh)
+# Without --hausdorff the distance is not measured: the tolerance is said to hold by construction, with
+# the refinement's bound.
+add_test(NAME cli_tolerance_met_by_construction
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
+                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.003;--stats;bear.json"
+                 -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=Tolerance [0-9.e-]+ .0.003 of the bounding-box diagonal.; met by construction .the refinement's parametric measure"
+                 "-DPRESENT_FILES=bear.json" -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/cli_by_construction
+                 -P ${MECCANO_EXPECT_RUN})
+set_tests_properties(cli_tolerance_met_by_construction PROPERTIES LABELS cli)
 foreach(file bear.mesh bear_cube.mesh)
   add_test(NAME cli_output_${file}_is_valid
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:measure_mesh> "-DARGS=${MECCANO_CLI_MESH_DIR}/${file}"

@@ -180,6 +180,48 @@ TEST(MeccanoMesh3, OptionsVisitorAndDeterminism)
   EXPECT_EQ(rc.sliding.inverted_before, rc.untangling.inverted_before) << "no sliding phase";
 }
 
+// A caller who has checked the surface passes the diagnosis: the same mesh, the input only copied. A
+// diagnosis that is not that of the surface is a parameter error, a refused one its own error.
+TEST(MeccanoMesh3, AnAcceptedDiagnosisIsNotCheckedAgain)
+{
+  const Soup blob = star_blob(3);
+  Mesh surface;
+  const M3::Surface_diagnosis diagnosis = M3::diagnose_polygon_soup(blob.points, blob.polygons, surface);
+  ASSERT_TRUE(diagnosis.accepted()) << diagnosis.message;
+  C3T3 checked, copied;
+  const auto options = M3::parameters::tolerance(0.01).max_sweeps(20);
+  const auto rc = CGAL::meccano_mesh_3(surface, checked, options);
+  const auto rd = CGAL::meccano_mesh_3(surface, copied, M3::parameters::input_diagnosis(diagnosis).tolerance(0.01).max_sweeps(20));
+  ASSERT_TRUE(rc.success() && rd.success()) << rc.message << rd.message;
+  M3::Tetrahedron_soup<Point> sc, sd;
+  M3::c3t3_to_tetrahedron_soup(checked, sc);
+  M3::c3t3_to_tetrahedron_soup(copied, sd);
+  EXPECT_EQ(sc.points, sd.points);
+  EXPECT_EQ(sc.tetrahedra, sd.tetrahedra);
+  EXPECT_EQ(rd.input.faces, diagnosis.faces);
+  EXPECT_EQ(rd.input.self_intersections_checked, true) << "the caller's diagnosis is reported";
+
+  C3T3 c3t3;
+  const Mesh sphere = accepted(icosphere(2));
+  const auto other = CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::input_diagnosis(diagnosis));
+  EXPECT_EQ(other.status, M3::Error_code::INVALID_PARAMETER);
+  EXPECT_NE(other.message.find("not that of this surface"), std::string::npos) << other.message;
+  EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
+  // A torus with the counts of its own refused diagnosis claimed accepted: its Euler characteristic differs.
+  const Soup ring = torus(2., 0.5, 24, 12);
+  Mesh torus_mesh;
+  M3::Surface_diagnosis refused = M3::diagnose_polygon_soup(ring.points, ring.polygons, torus_mesh);
+  ASSERT_EQ(refused.status, M3::Error_code::NONZERO_GENUS);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(ring.points, ring.polygons, torus_mesh);
+  EXPECT_EQ(CGAL::meccano_mesh_3(torus_mesh, c3t3, M3::parameters::input_diagnosis(refused)).status,
+            M3::Error_code::NONZERO_GENUS);
+  M3::Surface_diagnosis claimed = refused;
+  claimed.status = M3::Error_code::SUCCESS;
+  EXPECT_EQ(CGAL::meccano_mesh_3(torus_mesh, c3t3, M3::parameters::input_diagnosis(claimed)).status,
+            M3::Error_code::INVALID_PARAMETER);
+  EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
+}
+
 // The method computes a solid of extreme size in a unit box: two copies scaled by 2^60 and 2^-60 get the
 // same mesh, scaled, bit for bit. A memory limit stops the refinement before it grows; a caller can
 // stop a run.

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -387,6 +388,21 @@ TEST(SurfaceDiagnosis, OffLinesShortOfTheirNumbersRefusedBeforeReading)
   EXPECT_EQ(normals.status, Error_code::UNREADABLE_INPUT);
   EXPECT_NE(normals.message.find("point 2 has 3 numbers, fewer than the 6 its format needs"), std::string::npos)
     << normals.message;
+}
+
+// The check reads a line of plain numbers without a stream, and falls back on one for the rest: the
+// numbers are those an istream takes either way.
+TEST(SurfaceDiagnosis, OffLineNumbersAsAStreamReadsThem)
+{
+  for(const std::string line : {"3 0 1 2", "  1.5e3 -2 .5 5. +7 # 8 9", "1.5abc 2", "1 2 inf 3", "0x10 2", "1e 2",
+                                "\t-0.0\r", "1e-310 4E+2 -.25e1", "- 1", "+-1 2", "", "# only a comment", "1.2.3 4", "1e400 2", "1e-400 3", "-1e309"}) {
+    std::vector<double> expected;
+    std::istringstream fields(line.substr(0, line.find('#')));
+    for(double d; fields >> d;) expected.push_back(d);
+    std::vector<double> numbers{42.};
+    CGAL::Meccano_3::internal::off_line_numbers(line, numbers);
+    EXPECT_EQ(numbers, expected) << "'" << line << "'";
+  }
 }
 
 TEST(SurfaceDiagnosis, MeshInputGoesThroughTheSameCheck)

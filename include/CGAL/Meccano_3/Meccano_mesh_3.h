@@ -411,10 +411,14 @@ private:
     auto visitor = choose_parameter(get_parameter(np, mnp::visitor), Default_meccano_visitor());
     auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, surface));
 
-    // 1. The input check, on a copy that the method owns (triangulated, outward).
+    // 1. The input check, on a copy that the method owns (triangulated, outward); a surface that the
+    // caller has checked already is only copied.
     Checked_surface checked;
     const auto check_start = std::chrono::steady_clock::now();
-    result.input = diagnose_surface(surface, checked, vpm);
+    if constexpr(!is_default_parameter<NamedParameters, mnp::input_diagnosis_t>::value)
+      result.input = internal::copy_diagnosed_surface(surface, get_parameter(np, mnp::input_diagnosis), checked, vpm);
+    else
+      result.input = diagnose_surface(surface, checked, vpm);
     result.seconds_of(Meccano_stage::INPUT_CHECK) =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - check_start).count();
     visitor(Meccano_stage::INPUT_CHECK, result);

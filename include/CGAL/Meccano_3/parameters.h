@@ -43,7 +43,8 @@ namespace internal_np {
   X(parametrization_map)                                                                              \
   X(surface_map_output)                                                                               \
   X(visitor)                                                                                          \
-  X(stop_requested)
+  X(stop_requested)                                                                                   \
+  X(input_diagnosis)
 
 #define CGAL_MECCANO_3_TAG(name) enum name##_t { name };
 CGAL_MECCANO_3_PARAMETERS(CGAL_MECCANO_3_TAG)

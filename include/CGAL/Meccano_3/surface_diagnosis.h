@@ -440,25 +440,76 @@ Surface_diagnosis diagnose_surface_file(const std::string& path, TriangleMesh& o
   }
 }
 
+namespace internal {
+
+// The surface as a polygon soup in the output's number type (doubles for the package's kernel).
+template <class FaceGraph, class VertexPointMap, class Out_point>
+void surface_to_soup(const FaceGraph& surface, VertexPointMap vpm, std::vector<Out_point>& converted,
+                     std::vector<std::vector<std::size_t>>& polygons)
+{
+  using Point = typename boost::property_traits<VertexPointMap>::value_type;
+  std::vector<Point> points;
+  CGAL::Polygon_mesh_processing::polygon_mesh_to_polygon_soup(surface, points, polygons,
+                                                              CGAL::parameters::vertex_point_map(vpm));
+  converted.reserve(points.size());
+  for(const Point& p : points)
+    converted.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+// `surface`, which the caller says is the output of the accepted `diagnosis`, copied to `out`
+// without the geometric checks: only what costs no more than the copy is verified (the counts,
+// triangles, one closed, oriented, manifold piece of Euler characteristic 2), and a surface that does
+// not match is refused as a parameter error.
+template <class FaceGraph, class TriangleMesh, class VertexPointMap>
+Surface_diagnosis copy_diagnosed_surface(const FaceGraph& surface, const Surface_diagnosis& diagnosis,
+                                         TriangleMesh& out, VertexPointMap vpm)
+{
+  using Out_point = typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
+  clear(out);
+  if(!diagnosis.accepted()) return diagnosis;
+  std::vector<Out_point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  surface_to_soup(surface, vpm, points, polygons);
+  const bool triangles = std::all_of(polygons.begin(), polygons.end(), [](const auto& p) { return p.size() == 3; });
+  if(triangles && points.size() == diagnosis.vertices && polygons.size() == diagnosis.faces) {
+    const std::vector<Polygon_edge_use> uses = sorted_edge_uses(polygons);
+    const Polygon_soup_topology topology = polygon_soup_topology(points.size(), polygons, uses);
+    bool oriented = true; // every edge has two uses (no border, no non-manifold edge) in opposite directions
+    for(std::size_t i = 0; i + 1 < uses.size() && oriented; i += 2)
+      oriented = uses[i].forward != uses[i + 1].forward;
+    const long long chi = static_cast<long long>(points.size()) - static_cast<long long>(topology.edges) +
+                          static_cast<long long>(polygons.size());
+    if(topology.border_edges == 0 && topology.non_manifold_edges == 0 && topology.non_manifold_vertices == 0 &&
+       topology.components == 1 && oriented && chi == 2) {
+      CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, out);
+      return diagnosis;
+    }
+  }
+  Surface_diagnosis refused;
+  refused.status = Error_code::INVALID_PARAMETER;
+  refused.message = "the input_diagnosis given is not that of this surface: it accepted " +
+                    std::to_string(diagnosis.vertices) + " vertices and " + std::to_string(diagnosis.faces) +
+                    " triangles of one closed genus-zero surface, the surface has " + std::to_string(points.size()) +
+                    " vertices and " + std::to_string(polygons.size()) + " faces" +
+                    (triangles ? "" : ", not all triangles");
+  return refused;
+}
+
+} // namespace internal
+
 /// \ingroup PkgMeccano3Ref
 /// Diagnoses a surface the caller already holds in any face graph; `out` receives the accepted,
 /// triangulated, outward-oriented copy.
 template <class FaceGraph, class TriangleMesh, class VertexPointMap>
 Surface_diagnosis diagnose_surface(const FaceGraph& surface, TriangleMesh& out, VertexPointMap vpm)
 {
-  using Point = typename boost::property_traits<VertexPointMap>::value_type;
   using Out_point = typename boost::property_traits<
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
-  std::vector<Point> points;
+  std::vector<Out_point> points;
   std::vector<std::vector<std::size_t>> polygons;
-  CGAL::Polygon_mesh_processing::polygon_mesh_to_polygon_soup(surface, points, polygons,
-                                                              CGAL::parameters::vertex_point_map(vpm));
-  // The copy is in the output's number type (doubles for the package's kernel).
-  std::vector<Out_point> converted;
-  converted.reserve(points.size());
-  for(const Point& p : points)
-    converted.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  return diagnose_polygon_soup(std::move(converted), std::move(polygons), out);
+  internal::surface_to_soup(surface, vpm, points, polygons);
+  return diagnose_polygon_soup(std::move(points), std::move(polygons), out);
 }
 
 /// \ingroup PkgMeccano3Ref

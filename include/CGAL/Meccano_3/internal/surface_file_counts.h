@@ -10,12 +10,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <istream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -41,9 +43,11 @@ inline bool elements_fit(const std::vector<std::pair<std::string, double>>& elem
 
 // Whether the length a face or list announces (`what` n) fits in the `left` bytes of the file,
 // each item taking `item_bytes`.
-inline bool length_fits(const std::string& what, double n, double item_bytes, double left, std::string& why)
+inline bool length_fits(double n, double item_bytes, double left) { return n >= 0 && n * item_bytes <= left; }
+
+// Refuses a length that does not fit (the message is made only then: the checks run per line).
+inline bool refuse_length(const std::string& what, double n, double left, std::string& why)
 {
-  if(n >= 0 && n * item_bytes <= left) return true;
   why = what + " announces " + count_text(n) + (n < 0 ? " vertices" : " vertices, more than the file's last " + count_text(left) + " bytes can hold");
   return false;
 }
@@ -66,13 +70,50 @@ inline bool read_integer(std::istream& in, int size, bool big_endian, bool is_si
   return true;
 }
 
-// The numbers of a text OFF line as CGAL's reader takes them: up to a '#', while they read as numbers.
-inline std::vector<double> off_line_numbers(const std::string& text)
+// Whether [b, e) is a number that an istream reads whole, as from_chars does: [+-]digits[.digits]
+// [(e|E)[+-]digits], with a digit before or after the point.
+inline bool is_plain_number(const char* b, const char* e)
 {
+  auto digits = [&](const char*& p) {
+    const char* start = p;
+    while(p != e && *p >= '0' && *p <= '9') ++p;
+    return p != start;
+  };
+  const char* p = b + (b != e && (*b == '+' || *b == '-'));
+  bool mantissa = digits(p);
+  if(p != e && *p == '.') mantissa = digits(++p) || mantissa;
+  if(!mantissa) return false;
+  if(p != e && (*p == 'e' || *p == 'E')) {
+    ++p;
+    p += p != e && (*p == '+' || *p == '-');
+    if(!digits(p)) return false;
+  }
+  return p == e;
+}
+
+// The numbers of a text OFF line as CGAL's reader takes them: up to a '#', while they read as
+// numbers. A line of plain numbers (every line a writer makes) is read without a stream.
+inline void off_line_numbers(const std::string& text, std::vector<double>& numbers)
+{
+  numbers.clear();
+  const char* p = text.data();
+  const char* const end = p + std::min(text.find('#'), text.size());
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; };
+  for(;;) {
+    while(p != end && space(*p)) ++p;
+    if(p == end) return;
+    const char* q = p;
+    while(q != end && !space(*q)) ++q;
+    double d = 0;
+    if(!is_plain_number(p, q)) break;
+    const std::from_chars_result read = std::from_chars(p + (*p == '+'), q, d);
+    if(read.ptr != q || read.ec != std::errc()) break; // out of range: as the stream takes it
+    numbers.push_back(d);
+    p = q;
+  }
+  numbers.clear();
   std::istringstream fields(text.substr(0, text.find('#')));
-  std::vector<double> numbers;
   for(double d; fields >> d;) numbers.push_back(d);
-  return numbers;
 }
 
 // CGAL's text OFF reader reads a point's normal and texture coordinates from the numbers of its line
@@ -80,25 +121,26 @@ inline std::vector<double> off_line_numbers(const std::string& text)
 // (face), unchecked too: so a point's line needs its `needed` numbers, and the colours past them
 // (`colours`: whether the keyword has a C) must be as many on every line, 0, 1 (an index into its
 // map of 149 colours), 3 or 4. `colour_count` is the lines' count so far, -1 before the first.
-inline bool off_line_fits(const std::vector<double>& numbers, double needed, bool colours, const std::string& what,
-                          double& colour_count, std::string& why)
+inline bool off_line_fits(const std::vector<double>& numbers, double needed, bool colours, const char* what,
+                          double index, double& colour_count, std::string& why)
 {
   const double n = double(numbers.size());
   if(n < needed) {
-    why = what + " has " + count_text(n) + " numbers, fewer than the " + count_text(needed) + " its format needs";
+    why = what + count_text(index) + " has " + count_text(n) + " numbers, fewer than the " + count_text(needed) +
+          " its format needs";
     return false;
   }
   if(!colours) return true;
   const double c = n - needed;
   if(colour_count < 0) colour_count = c;
   if(c != colour_count || (c != 0 && c != 1 && c != 3 && c != 4)) {
-    why = what + " has " + count_text(c) + " colour numbers (0, 1, 3 or 4, as many on every line; the first had " +
-          count_text(colour_count) + ")";
+    why = what + count_text(index) + " has " + count_text(c) +
+          " colour numbers (0, 1, 3 or 4, as many on every line; the first had " + count_text(colour_count) + ")";
     return false;
   }
-  const double index = c == 1 ? numbers[std::size_t(needed)] : 0.;
-  if(!(index >= 0 && index < 149 && index == std::floor(index))) {
-    why = what + "'s colour index is not one of the 149 of the OFF colour map";
+  const double colour = c == 1 ? numbers[std::size_t(needed)] : 0.;
+  if(!(colour >= 0 && colour < 149 && colour == std::floor(colour))) {
+    why = what + count_text(index) + "'s colour index is not one of the 149 of the OFF colour map";
     return false;
   }
   return true;
@@ -144,7 +186,7 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
     for(double f = 0; f < faces; ++f) {
       double n = 0;
       if(!int32(n)) return true;
-      if(!length_fits("face " + count_text(f), n, 4., bytes_left(in, bytes), why)) return false;
+      if(!length_fits(n, 4., bytes_left(in, bytes))) return refuse_length("face " + count_text(f), n, bytes_left(in, bytes), why);
       in.ignore(std::streamsize(n) * 4);
     }
     return true;
@@ -169,22 +211,29 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
                         (prefix.compare(0, 2, "ST") == 0 ? 2 + w : 0);
   const bool dimensioned = prefix.find('n') != std::string::npos; // not read by CGAL: it says so
   double point_colours = -1, face_colours = -1;
+  std::vector<double> numbers;
   for(double k = 0; k < counts[0] && std::getline(in, text);)
     if(text.find_first_not_of(" \t\r") != std::string::npos && text[text.find_first_not_of(" \t\r")] != '#') {
-      if(!dimensioned &&
-         !off_line_fits(off_line_numbers(text), needed, colours, "point " + count_text(k), point_colours, why))
-        return false;
+      if(!dimensioned) {
+        off_line_numbers(text, numbers);
+        if(!off_line_fits(numbers, needed, colours, "point ", k, point_colours, why)) return false;
+      }
       ++k;
     }
+  // The bytes left from each face's line on, counted from one position (a tellg per line costs a
+  // system call); a stream that cannot tell its position leaves each line only its own length.
+  const std::streamoff faces_at = in.tellg();
+  double at = double(faces_at);
   for(double f = 0; f < counts[1] && std::getline(in, text);) {
-    const std::vector<double> numbers = off_line_numbers(text);
+    const double left = faces_at < 0 ? double(text.size()) : double(bytes) - at;
+    at += double(text.size()) + 1;
+    off_line_numbers(text, numbers);
     if(numbers.empty()) continue; // an empty or comment line
     const double n = numbers[0];
-    const double left = in.tellg() < 0 ? double(text.size()) : bytes_left(in, bytes) + double(text.size()) + 1;
-    if(!length_fits("face " + count_text(f), n, 2., left, why)) return false;
+    if(!length_fits(n, 2., left)) return refuse_length("face " + count_text(f), n, left, why);
     // A face short of indices is refused by the reader before its colour.
     if(!dimensioned && double(numbers.size()) >= n + 1 &&
-       !off_line_fits(numbers, n + 1, colours, "face " + count_text(f), face_colours, why))
+       !off_line_fits(numbers, n + 1, colours, "face ", f, face_colours, why))
       return false;
     ++f;
   }
@@ -304,8 +353,9 @@ inline bool ply_records_fit(std::istream& in, const Ply_header& h, std::uintmax_
           if(binary) in.ignore(p.bytes);
           continue;
         }
-        if(!length_fits(h.names[e] + " " + count_text(k) + "'s list", n, binary ? p.bytes : 2., bytes_left(in, bytes), why))
-          return false;
+        const double left = bytes_left(in, bytes);
+        if(!length_fits(n, binary ? p.bytes : 2., left))
+          return refuse_length(h.names[e] + " " + count_text(k) + "'s list", n, left, why);
         if(binary) {
           in.ignore(std::streamsize(n) * p.bytes);
         } else {
