@@ -9,6 +9,7 @@
 
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
+#include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/refine_to_surface.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
 
@@ -138,7 +139,7 @@ public:
       const Point& p1 = t[1] == v ? c : cube_[t[1]];
       const Point& p2 = t[2] == v ? c : cube_[t[2]];
       const Point& p3 = t[3] == v ? c : cube_[t[3]];
-      if(!(dot(p1 - p0, cross(p2 - p0, p3 - p0)) > 0)) return false;
+      if(!(orientation_determinant(p0, p1, p2, p3) > 0)) return false;
     }
     std::array<double, 3> bary;
     const Index t = map_.locate(f, c, bary, tried_[v] ? trial_[v].triangle : triangle_[v]);

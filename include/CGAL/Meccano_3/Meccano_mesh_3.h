@@ -14,6 +14,7 @@
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/internal/Meccano_mesher.h>
 #include <CGAL/Meccano_3/internal/Meccano_volume.h>
+#include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/internal/Unit_box.h>
 #include <CGAL/Meccano_3/parameters.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
@@ -722,9 +723,8 @@ private:
 
   bool positive(const std::array<Index, 4>& q) const
   {
-    using namespace internal;
     const auto& p = volume_.positions;
-    return internal::dot(p[q[1]] - p[q[0]], internal::cross(p[q[2]] - p[q[0]], p[q[3]] - p[q[0]])) > 0;
+    return internal::orientation_determinant(p[q[0]], p[q[1]], p[q[2]], p[q[3]]) > 0;
   }
 
   // The tetrahedra with a vertex among `marked`, in increasing order (one pass over the mesh costs

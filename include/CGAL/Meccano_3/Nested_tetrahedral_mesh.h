@@ -11,6 +11,7 @@
 #define CGAL_MECCANO_3_NESTED_TETRAHEDRAL_MESH_H
 
 #include <CGAL/Meccano_3/internal/Growing_array.h>
+#include <CGAL/Meccano_3/internal/tetrahedron.h>
 
 #include <algorithm>
 #include <array>
@@ -358,8 +359,6 @@ private:
   // Appends leaf e to `m`: its tetrahedron and its boundary triangles, vertices numbered by `index`.
   void add_leaf(Index e, const std::vector<Index>& index, Leaf_mesh& m) const
   {
-    // Faces of a positively oriented (v0, v1, v2, v3) opposite each vertex, normals outward.
-    static const int face_vertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
     const std::array<Index, 4> v = positively_oriented(e);
     m.tetrahedra.push_back({index[v[0]], index[v[1]], index[v[2]], index[v[3]]});
     m.elements.push_back(e);
@@ -369,7 +368,7 @@ private:
       const int id = boundary_face_id(e, stored);
       if(id == 0) continue;
       std::array<Index, 3> t;
-      for(int k = 0; k < 3; ++k) t[k] = index[v[face_vertex[j][k]]];
+      for(int k = 0; k < 3; ++k) t[k] = index[v[internal::outward_face[j][k]]];
       m.boundary_triangles.push_back(t);
       m.boundary_patches.push_back(static_cast<std::uint8_t>(id));
       m.boundary_elements.push_back(e);
@@ -401,11 +400,7 @@ private:
 
   double orientation(const std::array<Index, 4>& v) const
   {
-    const Point &p = points_[v[0]], &q = points_[v[1]], &r = points_[v[2]], &s = points_[v[3]];
-    const double a[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
-    const double b[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
-    const double c[3] = {s[0] - p[0], s[1] - p[1], s[2] - p[2]};
-    return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    return internal::orientation_determinant(points_[v[0]], points_[v[1]], points_[v[2]], points_[v[3]]);
   }
 
   // Face adjacency of the roots, by matching their sorted vertex triples.

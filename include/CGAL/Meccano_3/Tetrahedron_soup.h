@@ -9,6 +9,7 @@
 #define CGAL_MECCANO_3_TETRAHEDRON_SOUP_H
 
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
+#include <CGAL/Meccano_3/internal/tetrahedron.h>
 
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
@@ -111,8 +112,6 @@ template <class TetrahedronRange>
 std::vector<std::array<std::uint32_t, 3>> boundary_faces(const TetrahedronRange& tetrahedra,
                                                          const std::vector<Face_use>& uses, std::size_t* overshared_faces)
 {
-  // Face i of (v0, v1, v2, v3) is opposite v_i, listed so that its normal points out of the tetrahedron.
-  static const int face_vertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   std::vector<std::pair<std::uint32_t, std::uint8_t>> single;
   std::size_t overshared = 0;
   for(std::size_t i = 0; i < uses.size();) {
@@ -127,7 +126,7 @@ std::vector<std::array<std::uint32_t, 3>> boundary_faces(const TetrahedronRange&
   result.reserve(single.size());
   for(const auto& [tet, face] : single) {
     const auto& v = tetrahedra[tet];
-    result.push_back({v[face_vertex[face][0]], v[face_vertex[face][1]], v[face_vertex[face][2]]});
+    result.push_back({v[outward_face[face][0]], v[outward_face[face][1]], v[outward_face[face][2]]});
   }
   if(overshared_faces) *overshared_faces = overshared;
   return result;

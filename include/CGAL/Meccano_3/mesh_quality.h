@@ -12,6 +12,7 @@
 #include <CGAL/Meccano_3/internal/Unit_box.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
+#include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <CGAL/AABB_traits.h>
@@ -75,14 +76,7 @@ inline std::array<Vec3, 3> unit_size_edges(const Vec3& p0, const Vec3& p1, const
 inline double mean_ratio(const internal::Vec3& p0, const internal::Vec3& p1, const internal::Vec3& p2,
                          const internal::Vec3& p3)
 {
-  using namespace internal;
-  const auto [a, b, c] = unit_size_edges(p0, p1, p2, p3);
-  const double det = dot(a, cross(b, c)); // 6 V
-  const Vec3 ab = b - a, ac = c - a, bc = c - b;
-  const double squares = dot(a, a) + dot(b, b) + dot(c, c) + dot(ab, ab) + dot(ac, ac) + dot(bc, bc);
-  if(squares <= 0 || det == 0) return 0.;
-  const double q = 12. * std::cbrt(0.25 * det * det) / squares; // (3|V|)^(2/3) = (|det|/2)^(2/3)
-  return det > 0 ? q : -q;
+  return internal::signed_mean_ratio(p0, p1, p2, p3);
 }
 
 /// \ingroup PkgMeccano3Ref

@@ -10,6 +10,7 @@
 #define CGAL_MECCANO_3_UNTANGLE_AND_SMOOTH_H
 
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
+#include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <algorithm>
@@ -447,13 +448,7 @@ private:
   // The mean ratio, negative when the tetrahedron is inverted.
   double signed_quality(const Tetrahedron& t) const
   {
-    using namespace internal;
-    const Vec3 &a = points_[t[0]], &b = points_[t[1]], &c = points_[t[2]], &d = points_[t[3]];
-    const Vec3 ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
-    const double det = dot(ab, cross(ac, ad));
-    const double squares = dot(ab, ab) + dot(ac, ac) + dot(ad, ad) + dot(bc, bc) + dot(bd, bd) + dot(cd, cd);
-    const double q = squares > 0 ? 12. * cube_root(0.25 * det * det) / squares : 0.;
-    return det > 0 ? q : -q;
+    return internal::signed_mean_ratio(points_[t[0]], points_[t[1]], points_[t[2]], points_[t[3]]);
   }
 
   // The inverted count, the minimum and the mean of the qualities: over blocks of a fixed size in

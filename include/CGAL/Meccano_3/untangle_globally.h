@@ -11,6 +11,7 @@
 #define CGAL_MECCANO_3_UNTANGLE_GLOBALLY_H
 
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
+#include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
 
@@ -152,7 +153,7 @@ private:
 // Six times the signed volume of t.
 inline double volume6(const std::vector<Vec3>& p, const std::array<std::uint32_t, 4>& t)
 {
-  return dot(p[t[1]] - p[t[0]], cross(p[t[2]] - p[t[0]], p[t[3]] - p[t[0]]));
+  return orientation_determinant(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
 }
 
 // The unknowns of the global untangling: the free vertices within `rings` of the inverted tetrahedra

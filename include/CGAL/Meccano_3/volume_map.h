@@ -11,6 +11,7 @@
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/Error_code.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
+#include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <Eigen/IterativeLinearSolvers>
@@ -39,7 +40,7 @@ inline std::size_t count_inverted(const std::vector<Vec3>& positions,
   std::size_t count = 0;
   for(const auto& t : tetrahedra) {
     const Vec3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]], &d = positions[t[3]];
-    count += !(dot(b - a, cross(c - a, d - a)) > 0);
+    count += !(orientation_determinant(a, b, c, d) > 0);
   }
   return count;
 }
@@ -108,7 +109,6 @@ inline Relocation_report harmonic_relocation(const std::vector<std::array<double
 
 
   // The weights of the six edges (i, j) of each tetrahedron, i < j in the order of `pair_of`.
-  static const int face_vertex[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   static const int pair_of[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
   std::vector<std::array<double, 6>> weight(tetrahedra.size());
   for_each_index(tetrahedra.size(), [&](std::size_t k) {
@@ -116,11 +116,10 @@ inline Relocation_report harmonic_relocation(const std::vector<std::array<double
     weight[k].fill(0.);
     Vec3 area[4]; // outward area vectors of the faces
     for(int i = 0; i < 4; ++i) {
-      const Vec3& a = reference[t[face_vertex[i][0]]];
-      area[i] = 0.5 * cross(reference[t[face_vertex[i][1]]] - a, reference[t[face_vertex[i][2]]] - a);
+      const Vec3& a = reference[t[outward_face[i][0]]];
+      area[i] = 0.5 * cross(reference[t[outward_face[i][1]]] - a, reference[t[outward_face[i][2]]] - a);
     }
-    const double volume =
-      dot(reference[t[1]] - reference[t[0]], cross(reference[t[2]] - reference[t[0]], reference[t[3]] - reference[t[0]])) / 6.;
+    const double volume = orientation_determinant(reference[t[0]], reference[t[1]], reference[t[2]], reference[t[3]]) / 6.;
     if(!(volume > 0)) return;
     for(int i = 0; i < 4; ++i)
       for(int j = i + 1; j < 4; ++j) weight[k][pair_of[i][j]] = -dot(area[i], area[j]) / (9. * volume);

@@ -20,6 +20,7 @@
 #include <CGAL/Meccano_3/untangle_globally.h>
 #include <CGAL/Meccano_3/internal/Meccano_volume.h>
 #include <CGAL/Meccano_3/internal/Unit_box.h>
+#include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/volume_map.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -561,7 +562,7 @@ private:
       const auto& q = old.tetrahedra[t];
       const Vec3 &a = volume.positions[q[0]], &b = volume.positions[q[1]], &c = volume.positions[q[2]],
                  &d = volume.positions[q[3]];
-      if(!(dot(b - a, cross(c - a, d - a)) > 0)) marked.push_back(old.elements[t]);
+      if(!(orientation_determinant(a, b, c, d) > 0)) marked.push_back(old.elements[t]);
     }
     result_->repaired_tetrahedra += marked.size();
     change_volume(volume, map, [&](Nested_tetrahedral_mesh& nested) { nested.refine(marked); });
