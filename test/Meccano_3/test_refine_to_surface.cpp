@@ -59,7 +59,7 @@ void expect_within(const Nested_mesh& mesh, const M3::Cube_surface_map<K>& map, 
       const std::array<double, 3> c[3] = {mesh.point(v[(j + 1) % 4]), mesh.point(v[(j + 2) % 4]), mesh.point(v[(j + 3) % 4])};
       Vec3 q[3];
       for(int k = 0; k < 3; ++k) q[k] = map.to_surface(f, c[k]);
-      const int a1 = (face_axis(f) + 1) % 3, a2 = (face_axis(f) + 2) % 3;
+      const int a1 = face_plane_axis(f, 0), a2 = face_plane_axis(f, 1);
       auto orient = [&](const Vec3& p, const Vec3& r, const Vec3& s) {
         return (r[a1] - p[a1]) * (s[a2] - p[a2]) - (r[a2] - p[a2]) * (s[a1] - p[a1]);
       };

@@ -104,8 +104,8 @@ void expect_partition_and_maps(const Mesh& m, const std::string& name)
     const int f = 1 + k % 6;
     Vec3 c;
     c[M3::internal::face_axis(f)] = M3::internal::face_side(f);
-    c[(M3::internal::face_axis(f) + 1) % 3] = unit(random);
-    c[(M3::internal::face_axis(f) + 2) % 3] = unit(random);
+    c[M3::internal::face_plane_axis(f, 0)] = unit(random);
+    c[M3::internal::face_plane_axis(f, 1)] = unit(random);
     const auto p = map.to_surface(f, c);
     const M3::Cube_point back = map.to_cube(Point(p[0], p[1], p[2]));
     worst_round_trip = std::max(worst_round_trip, M3::internal::norm(back.point - c));
@@ -139,7 +139,7 @@ void expect_crossings_from_either_side(const Mesh& m, const std::string& name)
     const std::uint32_t t = h / 3, n = adjacency.opposite[h] / 3;
     const int f = map.patches()[t];
     if(map.patches()[n] != f) continue;
-    const int u = (face_axis(f) + 1) % 3, w = (face_axis(f) + 2) % 3;
+    const int u = face_plane_axis(f, 0), w = face_plane_axis(f, 1);
     auto orient = [&](const Vec3& p, const Vec3& q, const Vec3& r) { return face_orient(f, p, q, r); };
     const std::uint32_t p = adjacency.source(h), q = adjacency.target(h);
     const double x = unit(random);

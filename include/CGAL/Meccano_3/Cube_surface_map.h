@@ -215,7 +215,7 @@ public:
                               Function f) const
   {
     using namespace internal;
-    const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
+    const int a1 = face_plane_axis(face, 0), a2 = face_plane_axis(face, 1);
     auto overlaps = [&](Index t) {
       double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
       for(Index v : triangles_[t]) {
@@ -268,7 +268,7 @@ public:
   void for_each_crossing(int face, const Point& a, const Point& b, Index hint, Function f) const
   {
     using namespace internal;
-    const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
+    const int a1 = face_plane_axis(face, 0), a2 = face_plane_axis(face, 1);
     auto cross2 = [&](const Point& p, const Point& q, const Point& r) { return face_orient(face, p, q, r); };
     // Along the face's border (a cube edge) the crossings are the map's vertices on the segment, where
     // a walk would stop at the first one: they are found as the vertices "in" the flat triangle (a, b, a).
@@ -385,7 +385,7 @@ public:
 private:
   void barycentric(Index t, int face, const Point& c, std::array<double, 3>& b) const
   {
-    const int a1 = (internal::face_axis(face) + 1) % 3, a2 = (internal::face_axis(face) + 2) % 3;
+    const int a1 = internal::face_plane_axis(face, 0), a2 = internal::face_plane_axis(face, 1);
     const auto& tri = triangles_[t];
     const double x0 = cube_[tri[0]][a1], y0 = cube_[tri[0]][a2];
     const double x1 = cube_[tri[1]][a1], y1 = cube_[tri[1]][a2];

@@ -96,7 +96,7 @@ public:
       t = triangle_[v] = map_.locate(f, cube_[v], bary, triangle_[v]);
     }
     const auto& tri = map_.triangles()[t];
-    const int a1 = (face_axis(f) + 1) % 3, a2 = (face_axis(f) + 2) % 3;
+    const int a1 = face_plane_axis(f, 0), a2 = face_plane_axis(f, 1);
     const auto& c = map_.cube_points();
     const auto& P = map_.surface_points();
     const double x0 = c[tri[0]][a1], y0 = c[tri[0]][a2], x1 = c[tri[1]][a1], y1 = c[tri[1]][a2];
@@ -126,8 +126,8 @@ public:
     if(axis >= 0) {
       c[axis] += du;
     } else {
-      c[(face_axis(f) + 1) % 3] += du;
-      c[(face_axis(f) + 2) % 3] += dv;
+      c[face_plane_axis(f, 0)] += du;
+      c[face_plane_axis(f, 1)] += dv;
     }
     // Stay strictly inside the face (or the edge): the vertex keeps its place in the cube's structure.
     const double margin = 1e-12;
@@ -226,7 +226,7 @@ private:
       // are affine in p: 1 and 0 at c0, plus their gradients times p - c0 in the face's coordinates
       // (u, w). Relative to a corner, since the triangles are so small that absolute coordinates
       // would cancel.
-      const int u = (face_axis(ft.face) + 1) % 3, w = (face_axis(ft.face) + 2) % 3;
+      const int u = face_plane_axis(ft.face, 0), w = face_plane_axis(ft.face, 1);
       for(int i = 0; i < 2; ++i) {
         const Point &q = ft.cube[(i + 1) % 3], &r = ft.cube[(i + 2) % 3];
         ft.gradient[i] = {(q[w] - r[w]) / area, (r[u] - q[u]) / area};
@@ -296,7 +296,7 @@ private:
       }
       if(!on_face) continue;
       bool ok = true;
-      const int u = (face_axis(f) + 1) % 3, w = (face_axis(f) + 2) % 3;
+      const int u = face_plane_axis(f, 0), w = face_plane_axis(f, 1);
       map_.for_each_vertex_in_box(f, low, high, c, face_hint[f], [&](Index m) {
         const Point& p = map_.cube_points()[m];
         for(const Fan_triangle& ft : fan) {

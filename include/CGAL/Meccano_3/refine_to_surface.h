@@ -169,8 +169,7 @@ private:
   // 2D coordinates of a cube point on face f.
   static std::array<double, 2> on_face(int f, const std::array<double, 3>& c)
   {
-    const int a = face_axis(f);
-    return {c[(a + 1) % 3], c[(a + 2) % 3]};
+    return {c[face_plane_axis(f, 0)], c[face_plane_axis(f, 1)]};
   }
 
   static double orient2(const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c)

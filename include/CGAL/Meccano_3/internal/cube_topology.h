@@ -20,11 +20,14 @@ inline int face_axis(int face) { return (face - 1) / 2; }
 inline int face_side(int face) { return face % 2; } // 1 for the face at coordinate 1
 inline int face_id(int axis, int side) { return 2 * axis + (side ? 1 : 2); }
 inline bool faces_adjacent(int f, int g) { return face_axis(f) != face_axis(g); }
+// The two axes of the plane of `face` (k = 0, 1), in the order that makes its coordinates right-handed
+// with the face's axis.
+inline int face_plane_axis(int face, int k) { return (face_axis(face) + 1 + k) % 3; }
 
 // Twice the signed area of the triangle (p, q, r) of cube points, in the two coordinates of `face`.
 inline double face_orient(int face, const Vec3& p, const Vec3& q, const Vec3& r)
 {
-  const int a1 = (face_axis(face) + 1) % 3, a2 = (face_axis(face) + 2) % 3;
+  const int a1 = face_plane_axis(face, 0), a2 = face_plane_axis(face, 1);
   return (q[a1] - p[a1]) * (r[a2] - p[a2]) - (q[a2] - p[a2]) * (r[a1] - p[a1]);
 }
 
