@@ -484,10 +484,10 @@ int run(int argc, char** argv)
                     *hausdorff / result.bounding_box_diagonal);
       std::snprintf(distance_seconds, sizeof distance_seconds, "distance to the input %.2f, ", measure_seconds);
     }
-    else // the sliding keeps every boundary face within the tolerance by the same measure
+    else
       std::snprintf(distance, sizeof distance,
-                    "met by construction (the refinement's parametric measure, a bound of the two-sided "
-                    "Hausdorff distance: %.4g; --hausdorff measures the distance)",
+                    "met by construction (parametric measure %.4g after the refinement, kept within the "
+                    "tolerance by the sliding; it bounds the two-sided Hausdorff distance, which --hausdorff measures)",
                     result.refinement.max_error);
     std::printf(
       "%s: %zu tetrahedra, %zu vertices; %zu boundary triangles and %zu boundary vertices; %d bisection levels; "

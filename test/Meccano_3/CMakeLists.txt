@@ -161,7 +161,7 @@ set_tests_properties(cli_meshes_and_writes_every_output PROPERTIES LABELS cli FI
 add_test(NAME cli_tolerance_met_by_construction
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
                  "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.003;--stats;bear.json"
-                 -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=Tolerance [0-9.e-]+ .0.003 of the bounding-box diagonal.; met by construction .the refinement's parametric measure"
+                 -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=Tolerance [0-9.e-]+ .0.003 of the bounding-box diagonal.; met by construction .parametric measure [0-9.e-]+ after the refinement, kept within the tolerance by the sliding"
                  "-DPRESENT_FILES=bear.json" -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/cli_by_construction
                  -P ${MECCANO_EXPECT_RUN})
 set_tests_properties(cli_tolerance_met_by_construction PROPERTIES LABELS cli)

@@ -183,11 +183,17 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
     }
     if(!elements_fit({{"points", points}, {"faces", faces}}, {floats, 1}, 4., bytes, why)) return false;
     in.ignore(std::streamsize(points) * floats * 4);
+    // The bytes left counted from one position, as for text below.
+    const std::streamoff faces_at = in.tellg();
+    double at = double(faces_at);
     for(double f = 0; f < faces; ++f) {
       double n = 0;
       if(!int32(n)) return true;
-      if(!length_fits(n, 4., bytes_left(in, bytes))) return refuse_length("face " + count_text(f), n, bytes_left(in, bytes), why);
+      at += 4;
+      const double left = faces_at < 0 ? bytes_left(in, bytes) : double(bytes) - at;
+      if(!length_fits(n, 4., left)) return refuse_length("face " + count_text(f), n, left, why);
       in.ignore(std::streamsize(n) * 4);
+      at += n * 4;
     }
     return true;
   }
