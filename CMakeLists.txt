@@ -73,14 +73,9 @@ if(NOT EXISTS "${MECCANO_DATA_DIR}/armadillo.off")
 endif()
 
 # TetGen's library (Debian's libtet1.5-dev), for the comparison benchmark and its tests.
-find_library(TETGEN_LIBRARY NAMES tet)
-find_path(TETGEN_INCLUDE_DIR tetgen.h)
-if(TETGEN_LIBRARY AND TETGEN_INCLUDE_DIR)
-  add_library(Meccano_3_tetgen INTERFACE)
-  target_include_directories(Meccano_3_tetgen INTERFACE ${TETGEN_INCLUDE_DIR})
-  target_compile_definitions(Meccano_3_tetgen INTERFACE TETLIBRARY)
-  target_link_libraries(Meccano_3_tetgen INTERFACE ${TETGEN_LIBRARY})
-else()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+find_package(TetGen QUIET)
+if(NOT TetGen_FOUND)
   message(NOTICE "TetGen's library (libtet1.5-dev) not found: no comparison with TetGen")
 endif()
 

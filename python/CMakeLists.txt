@@ -17,5 +17,6 @@ if(NOT pybind11_FOUND)
 endif()
 pybind11_add_module(meccano NO_EXTRAS meccano_module.cpp) # no link-time optimization: it doubles the build
 target_link_libraries(meccano PRIVATE CGAL::Meccano_3)
+target_include_directories(meccano PRIVATE ${PROJECT_SOURCE_DIR}/examples/Meccano_3) # the command's report
 set_target_properties(meccano PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python")
 set(MECCANO_PYTHON_MODULE_DIR "${CMAKE_BINARY_DIR}/python" PARENT_SCOPE)

@@ -9,13 +9,14 @@
 // ("not_closed", "inverted_tetrahedra", ...) and whose message has the figures.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Meccano_3/IO/report_json.h>
 #include <CGAL/Meccano_3/mesh_quality.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 #include <CGAL/Meccano_3/surface_locations.h>
 #include <CGAL/Meccano_3/untangle_and_smooth.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/meccano_mesh_3.h>
+
+#include "report.h"
 
 #include <boost/unordered_map.hpp>
 

@@ -2,6 +2,7 @@
 # measure_mesh also serves the tests; a sanitizer build (MECCANO_SANITIZE) needs nothing else here.
 add_executable(measure_mesh measure_mesh.cpp)
 target_link_libraries(measure_mesh PRIVATE CGAL::Meccano_3)
+target_include_directories(measure_mesh PRIVATE ${PROJECT_SOURCE_DIR}/examples/Meccano_3) # the command's report
 if(MECCANO_SANITIZE)
   return()
 endif()
@@ -14,7 +15,7 @@ target_link_libraries(benchmark_adaptivity PRIVATE CGAL::Meccano_3)
 add_executable(compare_relocations compare_relocations.cpp)
 target_link_libraries(compare_relocations PRIVATE CGAL::Meccano_3)
 # The comparison with TetGen and CGAL Mesh_3.
-if(TARGET Meccano_3_tetgen)
+if(TARGET TetGen::TetGen)
   add_executable(compare_meshers compare_meshers.cpp)
-  target_link_libraries(compare_meshers PRIVATE CGAL::Meccano_3 Meccano_3_tetgen)
+  target_link_libraries(compare_meshers PRIVATE CGAL::Meccano_3 TetGen::TetGen)
 endif()

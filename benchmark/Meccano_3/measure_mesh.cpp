@@ -8,12 +8,13 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Meccano_3/IO/medit.h>
-#include <CGAL/Meccano_3/IO/report_json.h>
 #include <CGAL/Meccano_3/IO/tetgen.h>
 #include <CGAL/Meccano_3/mesh_quality.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
+
+#include "report.h"
 
 #include <fstream>
 #include <iostream>

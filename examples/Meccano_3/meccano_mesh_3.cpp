@@ -11,13 +11,14 @@
 #include <CGAL/Meccano_3/IO/gmsh.h>
 #include <CGAL/Meccano_3/IO/medit.h>
 #include <CGAL/Meccano_3/IO/partition_files.h>
-#include <CGAL/Meccano_3/IO/report_json.h>
 #include <CGAL/Meccano_3/IO/tetgen.h>
 #include <CGAL/Meccano_3/IO/vtu.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 #include <CGAL/Meccano_3/surface_locations.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/meccano_mesh_3.h>
+
+#include "report.h"
 
 #include <boost/unordered_map.hpp>
 
@@ -498,7 +499,8 @@ int run(int argc, char** argv)
       "Tolerance %.4g (%.4g of the bounding-box diagonal); %s.\n"
       "Seconds: read and check %.2f; placement %.2f, partition %.2f, face maps %.2f, refinement %.2f, mapping %.2f, "
       "relocation %.2f, optimization %.2f, output %.2f (meshing %.2f); %sfiles %.2f; total %.2f.\n",
-      o.input.c_str(), result.tetrahedra, result.vertices, result.boundary_triangles, result.boundary_vertices,
+      o.input.c_str(), result.quality.tetrahedra, result.quality.vertices, result.boundary.boundary_triangles,
+      result.boundary.boundary_vertices,
       result.levels, meccano_name(result).c_str(), result.inverted_after_mapping, result.inverted_after_relocation, result.inverted_after_optimization,
       result.untangling.sweeps, result.sliding.sweeps, result.repair_rounds, q.min_mean_ratio, q.mean_mean_ratio,
       q.below_0_1, q.below_0_2, q.below_0_3, q.min_dihedral_angle, q.max_dihedral_angle, result.tolerance,

@@ -40,7 +40,7 @@ int main(int argc, char** argv)
     std::cerr << input << ": " << result.message << "\n";
     return 1;
   }
-  std::cout << result.tetrahedra << " tetrahedra, min mean ratio " << result.quality.min_mean_ratio << ", "
+  std::cout << result.quality.tetrahedra << " tetrahedra, min mean ratio " << result.quality.min_mean_ratio << ", "
             << result.total_seconds << " s\n";
 
   // The C3T3 as a tetrahedron soup: the Medit file references boundary triangles by cube face id.

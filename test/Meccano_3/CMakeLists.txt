@@ -236,10 +236,10 @@ else()
 endif()
 
 # The comparison's claims (TetGen through libtet, Mesh_3).
-if(TARGET Meccano_3_tetgen)
+if(TARGET TetGen::TetGen)
   meccano_add_test(test_comparison)
   target_include_directories(test_comparison PRIVATE ${PROJECT_SOURCE_DIR}/benchmark/Meccano_3)
-  target_link_libraries(test_comparison PRIVATE Meccano_3_tetgen)
+  target_link_libraries(test_comparison PRIVATE TetGen::TetGen)
 else()
   message(NOTICE "TetGen's library (libtet1.5-dev) not found: the comparison's claims are not tested")
 endif()

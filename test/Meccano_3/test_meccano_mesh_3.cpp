@@ -55,7 +55,7 @@ void expect_valid(const Meshed& m, const Mesh& surface, const std::string& name,
   ASSERT_TRUE(r.success()) << name << ": " << r.message;
   // The mesh: every tetrahedron positively oriented (exact predicate), quality bounds.
   const M3::Mesh_quality q = M3::measure_mesh_quality(m.soup.points, m.soup.tetrahedra);
-  EXPECT_EQ(q.tetrahedra, r.tetrahedra) << name;
+  EXPECT_EQ(q.tetrahedra, r.quality.tetrahedra) << name;
   EXPECT_EQ(q.inverted, 0u) << name;
   EXPECT_EQ(q.degenerate, 0u) << name;
   EXPECT_GE(q.min_mean_ratio, min_quality) << name;
@@ -63,8 +63,8 @@ void expect_valid(const Meshed& m, const Mesh& surface, const std::string& name,
   // The C3T3: a valid data structure, all cells in subdomain 1, the boundary in the complex with the
   // six cube face ids.
   EXPECT_TRUE(m.c3t3.triangulation().tds().is_valid()) << name;
-  EXPECT_EQ(m.c3t3.number_of_cells_in_complex(), r.tetrahedra) << name;
-  EXPECT_EQ(m.c3t3.number_of_facets_in_complex(), r.boundary_triangles) << name;
+  EXPECT_EQ(m.c3t3.number_of_cells_in_complex(), r.quality.tetrahedra) << name;
+  EXPECT_EQ(m.c3t3.number_of_facets_in_complex(), r.boundary.boundary_triangles) << name;
   for(auto c = m.c3t3.cells_in_complex_begin(); c != m.c3t3.cells_in_complex_end(); ++c) EXPECT_EQ(c->subdomain_index(), 1);
   std::set<int> patches(m.soup.boundary_patches.begin(), m.soup.boundary_patches.end());
   EXPECT_EQ(patches, (std::set<int>{1, 2, 3, 4, 5, 6})) << name;
@@ -177,7 +177,9 @@ TEST(MeccanoMesh3, OptionsVisitorAndDeterminism)
                                          .relative_tolerance(0.004));
   ASSERT_TRUE(rc.success()) << rc.message;
   EXPECT_EQ(rc.placement.axes[0], (std::array<double, 3>{1., 0., 0.}));
-  EXPECT_EQ(rc.sliding.inverted_before, rc.untangling.inverted_before) << "no sliding phase";
+  // The runs after the first one start where it ends.
+  EXPECT_EQ(rc.sliding.inverted_before, rc.untangling.inverted_after);
+  EXPECT_EQ(rc.sliding.min_quality_before, rc.untangling.min_quality_after);
 }
 
 // A caller who has checked the surface passes the diagnosis: the same mesh, the input only copied. A
@@ -315,7 +317,7 @@ TEST(MeccanoMesh3, OptimizerWorkBounded)
   const auto np = M3::parameters::relative_tolerance(0.004).meccano_cubes(std::array<int, 3>{1, 1, 1});
   const auto free_run = CGAL::meccano_mesh_3(sphere, c3t3, np);
   ASSERT_TRUE(free_run.success()) << free_run.message;
-  const double vertices = double(free_run.vertices);
+  const double vertices = double(free_run.quality.vertices);
   ASSERT_GT(visits(free_run), 2. * vertices) << "the bound below must cut the work short";
   const auto bounded = CGAL::meccano_mesh_3(sphere, c3t3, np.max_work(1.));
   EXPECT_LE(visits(bounded), 2. * vertices);
@@ -353,7 +355,7 @@ TEST(MeccanoMesh3, SlidingSweepsRaiseTheMeanQuality)
   const auto r1 = CGAL::meccano_mesh_3(surface, one, M3::parameters::relative_tolerance(0.002).sliding_sweeps(1));
   const auto r6 = CGAL::meccano_mesh_3(surface, six, M3::parameters::relative_tolerance(0.002));
   ASSERT_TRUE(r0.success() && r1.success() && r6.success()) << r0.message << r1.message << r6.message;
-  EXPECT_EQ(r0.tetrahedra, r6.tetrahedra);
+  EXPECT_EQ(r0.quality.tetrahedra, r6.quality.tetrahedra);
   EXPECT_GT(r1.quality.mean_mean_ratio, r0.quality.mean_mean_ratio + 0.005);
   EXPECT_GT(r6.quality.mean_mean_ratio, r1.quality.mean_mean_ratio + 0.005);
 }

@@ -50,7 +50,7 @@ void expect_partition_and_maps(const Mesh& m, const std::string& name)
   s.points = partition.points;
   s.triangles = partition.triangles;
   ASSERT_TRUE(s.build_adjacency()) << name << ": the refined triangulation is a closed manifold";
-  EXPECT_TRUE(M3::check_partition(s, partition.patch).compatible) << name;
+  EXPECT_TRUE(M3::internal::check_partition(s, partition.patch).compatible) << name;
 
   M3::Cube_surface_map<K> map;
   const M3::Face_map_report maps = map.build(partition);
@@ -327,7 +327,7 @@ TEST(SurfacePartition, IslandsMergedKeepingOppositesApart)
     std::vector<std::uint8_t> label(s.triangles.size());
     for(std::uint32_t f = 0; f < s.triangles.size(); ++f) label[f] = M3::internal::label_of_direction(axes, s.normal(f));
     M3::internal::merge_islands(s, area, label, order);
-    const M3::Partition_check check = M3::check_partition(s, label);
+    const M3::Partition_check check = M3::internal::check_partition(s, label);
     ASSERT_TRUE(check.compatible) << check.problem << (smallest ? " (smallest first)" : " (largest first)");
     std::array<std::array<std::size_t, 7>, 2> on_inner_face{}; // per flange, triangles by patch
     for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
@@ -357,7 +357,7 @@ TEST(SurfacePartition, ChecksRefuseIncompatibleLabels)
   s.triangles = a.triangles;
   ASSERT_TRUE(s.build_adjacency());
   // One patch only.
-  EXPECT_FALSE(M3::check_partition(s, std::vector<std::uint8_t>(s.triangles.size(), 1)).compatible);
+  EXPECT_FALSE(M3::internal::check_partition(s, std::vector<std::uint8_t>(s.triangles.size(), 1)).compatible);
   // Central projection onto the axes is compatible; swapping two opposite labels is not (the cube's
   // cyclic order at the corners breaks).
   std::vector<std::uint8_t> label(s.triangles.size());
@@ -368,16 +368,16 @@ TEST(SurfacePartition, ChecksRefuseIncompatibleLabels)
       if(std::abs(d[k]) > std::abs(d[axis])) axis = k;
     label[f] = static_cast<std::uint8_t>(M3::internal::face_id(axis, d[axis] > 0));
   }
-  EXPECT_TRUE(M3::check_partition(s, label).compatible);
+  EXPECT_TRUE(M3::internal::check_partition(s, label).compatible);
   std::vector<std::uint8_t> swapped = label;
   for(auto& l : swapped) l = l == 1 ? 2 : l == 2 ? 1 : l;
-  const M3::Partition_check c = M3::check_partition(s, swapped);
+  const M3::Partition_check c = M3::internal::check_partition(s, swapped);
   EXPECT_FALSE(c.compatible);
   EXPECT_FALSE(c.problem.empty());
   // Merging two adjacent patches leaves opposite patches in contact.
   std::vector<std::uint8_t> merged = label;
   for(auto& l : merged) l = l == 3 ? 1 : l;
-  EXPECT_FALSE(M3::check_partition(s, merged).compatible);
+  EXPECT_FALSE(M3::internal::check_partition(s, merged).compatible);
 }
 
 } // namespace

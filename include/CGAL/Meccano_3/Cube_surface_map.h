@@ -8,7 +8,7 @@
 #ifndef CGAL_MECCANO_3_CUBE_SURFACE_MAP_H
 #define CGAL_MECCANO_3_CUBE_SURFACE_MAP_H
 
-#include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Surface_partition.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
@@ -40,21 +40,7 @@
 namespace CGAL {
 namespace Meccano_3 {
 
-/// \ingroup PkgMeccano3Ref
-/// Figures of the face maps and of their checks.
-struct Face_map_report
-{
-  Error_code status = Error_code::SUCCESS;
-  std::string message;
-  std::array<std::size_t, 6> patch_vertices{}, patch_triangles{};
-  double border_discrepancy = 0;  ///< largest difference between the two patches' points on a shared border
-  std::size_t non_positive_triangles = 0; ///< parameter triangles not positively oriented on their face
-  double min_parameter_area = 0;  ///< smallest parameter triangle area (the cube face has area 1)
-  double max_area_defect = 0;     ///< largest |1 - sum of the parameter areas| over the six faces
-  double seconds = 0;
-};
-
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// A point of the cube's boundary: its face id (1..6) and its point of [0,1]^3.
 struct Cube_point
 {
@@ -62,7 +48,7 @@ struct Cube_point
   std::array<double, 3> point{};
 };
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// The bijection between the boundary of [0,1]^3 and a surface partitioned into six patches, piecewise
 /// linear on the (refined) surface triangulation: every vertex has a point on the cube and the
 /// triangles of each patch tile its face. Queries go both ways: `to_surface()` locates a cube point in
@@ -300,39 +286,15 @@ public:
       return true;
     };
     for(std::size_t step = 0; step < triangles_.size() + 64; ++step) {
-      // The segment leaves t through the edge it meets first beyond `position`.
       const auto& tri = triangles_[t];
-      int exit = -1;
-      double exit_at = INFINITY;
-      for(int i = 0; i < 3; ++i) {
-        if(neighbor_[3 * t + i] == previous) continue;
-        const Point &p = cube_[tri[i]], &q = cube_[tri[(i + 1) % 3]];
-        const double sp = cross2(a, b, p), sq = cross2(a, b, q);
-        if((sp > 0 && sq > 0) || (sp < 0 && sq < 0)) continue;
-        const double denominator = cross2(p, q, b) - cross2(p, q, a);
-        if(denominator == 0) continue;
-        const double s = -cross2(p, q, a) / denominator;
-        if(s > position && s < exit_at) {
-          exit = i;
-          exit_at = s;
-        }
-      }
+      double exit_at;
+      const int exit = exit_edge(face, a, b, t, previous, position, exit_at);
       if(exit < 0 || exit_at >= 1) {
         // b is in t, unless the segment runs along an edge of t (on from the vertex ahead on it) or
         // only touches t, from a vertex or an edge of t (within rounding) into the triangle beyond
         // (on from just beyond).
-        double next_vertex = INFINITY;
-        int at = -1;
-        const double length2 = (b[a1] - a[a1]) * (b[a1] - a[a1]) + (b[a2] - a[a2]) * (b[a2] - a[a2]);
-        for(int i = 0; i < 3; ++i) {
-          const Point& p = cube_[tri[i]];
-          if(cross2(a, b, p) != 0) continue;
-          const double s = ((p[a1] - a[a1]) * (b[a1] - a[a1]) + (p[a2] - a[a2]) * (b[a2] - a[a2])) / length2;
-          if(s > position && s < next_vertex) {
-            next_vertex = s;
-            at = i;
-          }
-        }
+        double next_vertex;
+        const int at = vertex_ahead(face, a, b, t, position, next_vertex);
         if(at >= 0 && next_vertex < 1) {
           f(points_[tri[at]], next_vertex);
           if(!step_beyond(next_vertex)) return;
@@ -383,6 +345,51 @@ public:
   }
 
 private:
+  // The edge of triangle t of face `face` (not the one shared with `previous`) through which the
+  // segment [a, b] leaves t first beyond `position`, and in `at` where along [a, b]; -1 if none.
+  int exit_edge(int face, const Point& a, const Point& b, Index t, Index previous, double position, double& at) const
+  {
+    using internal::face_orient;
+    const auto& tri = triangles_[t];
+    int exit = -1;
+    at = INFINITY;
+    for(int i = 0; i < 3; ++i) {
+      if(neighbor_[3 * t + i] == previous) continue;
+      const Point &p = cube_[tri[i]], &q = cube_[tri[(i + 1) % 3]];
+      const double sp = face_orient(face, a, b, p), sq = face_orient(face, a, b, q);
+      if((sp > 0 && sq > 0) || (sp < 0 && sq < 0)) continue;
+      const double denominator = face_orient(face, p, q, b) - face_orient(face, p, q, a);
+      if(denominator == 0) continue;
+      const double s = -face_orient(face, p, q, a) / denominator;
+      if(s > position && s < at) {
+        exit = i;
+        at = s;
+      }
+    }
+    return exit;
+  }
+
+  // The vertex of triangle t of face `face` on the line of [a, b] that comes first beyond `position`
+  // (its index in t, -1 if none), and in `at` where along [a, b].
+  int vertex_ahead(int face, const Point& a, const Point& b, Index t, double position, double& at) const
+  {
+    const int a1 = internal::face_plane_axis(face, 0), a2 = internal::face_plane_axis(face, 1);
+    const auto& tri = triangles_[t];
+    int vertex = -1;
+    at = INFINITY;
+    const double length2 = (b[a1] - a[a1]) * (b[a1] - a[a1]) + (b[a2] - a[a2]) * (b[a2] - a[a2]);
+    for(int i = 0; i < 3; ++i) {
+      const Point& p = cube_[tri[i]];
+      if(internal::face_orient(face, a, b, p) != 0) continue;
+      const double s = ((p[a1] - a[a1]) * (b[a1] - a[a1]) + (p[a2] - a[a2]) * (b[a2] - a[a2])) / length2;
+      if(s > position && s < at) {
+        vertex = i;
+        at = s;
+      }
+    }
+    return vertex;
+  }
+
   void barycentric(Index t, int face, const Point& c, std::array<double, 3>& b) const
   {
     const int a1 = internal::face_plane_axis(face, 0), a2 = internal::face_plane_axis(face, 1);

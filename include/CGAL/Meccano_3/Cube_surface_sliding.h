@@ -20,7 +20,7 @@
 namespace CGAL {
 namespace Meccano_3 {
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// The sliding constraint of `untangle_and_smooth()` for a meccano mesh: a vertex inside a cube face
 /// moves in the face's two coordinates, a vertex on a cube edge along the edge, and stays on the
 /// surface through `Cube_surface_map::to_surface()`. The cube points of the vertices are updated as

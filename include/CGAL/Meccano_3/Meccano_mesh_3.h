@@ -13,7 +13,6 @@
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/internal/Meccano_mesher.h>
-#include <CGAL/Meccano_3/internal/Meccano_volume.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/internal/Unit_box.h>
 #include <CGAL/Meccano_3/parameters.h>
@@ -38,7 +37,7 @@
 namespace CGAL {
 namespace Meccano_3 {
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Reports
 /// Figures of one `Meccano_mesh_3::refine()` or `Meccano_mesh_3::coarsen()`.
 struct Adaptation_report
 {
@@ -446,10 +445,6 @@ private:
     const Tetrahedron_soup<Point_3> soup = tetrahedron_soup();
     result.quality = measure_mesh_quality(soup.points, soup.tetrahedra);
     result.boundary = check_boundary(soup.points.size(), soup.tetrahedra);
-    result.tetrahedra = soup.tetrahedra.size();
-    result.vertices = soup.points.size();
-    result.boundary_triangles = soup.boundary_triangles.size();
-    result.boundary_vertices = result.boundary.boundary_vertices;
     result.inverted_after_optimization = result.quality.inverted + result.quality.degenerate;
     if(!result.quality.valid())
       return finish(Error_code::INVERTED_TETRAHEDRA,
@@ -460,7 +455,7 @@ private:
                       internal::where_inverted(soup.points, soup.tetrahedra, volume_.leaves.vertex_face));
     generation_.assign(volume_.nested.element_index_end(), 0);
     birth_.assign(volume_.nested.vertex_index_end(), 0);
-    result.message = "meshed: " + std::to_string(result.tetrahedra) + " tetrahedra, " + std::to_string(result.vertices) + " vertices";
+    result.message = "meshed: " + std::to_string(result.quality.tetrahedra) + " tetrahedra, " + std::to_string(result.quality.vertices) + " vertices";
     return finish(Error_code::SUCCESS, "");
   }
 

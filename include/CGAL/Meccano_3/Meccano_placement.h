@@ -7,6 +7,7 @@
 #ifndef CGAL_MECCANO_3_MECCANO_PLACEMENT_H
 #define CGAL_MECCANO_3_MECCANO_PLACEMENT_H
 
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -26,38 +27,7 @@
 namespace CGAL {
 namespace Meccano_3 {
 
-/// \ingroup PkgMeccano3Ref
-/// A cube or a box in the solid: the meccano. The box is a block of `cubes[0]` x `cubes[1]` x `cubes[2]`
-/// cells of edge `size`; its coordinates are those of the unit cube [0,1]^3 scaled to the block, so
-/// that u in [0,1]^3 maps to `center + sum_i (u_i - 1/2) size cubes[i] axes[i]`.
-struct Meccano_placement
-{
-  using Vector = std::array<double, 3>;
-  Vector center{0., 0., 0.};
-  std::array<Vector, 3> axes{{{1., 0., 0.}, {0., 1., 0.}, {0., 0., 1.}}}; ///< orthonormal, right-handed
-  double size = 1.;                 ///< edge length of a cell
-  double clearance = 0.;            ///< distance from the centre to the surface
-  std::array<unsigned, 3> cubes{{1, 1, 1}}; ///< cells along each axis: {1, 1, 1} for the cube
-  Vector extents{0., 0., 0.};       ///< the solid's extent along each axis
-  /// The fraction of the solid's area whose normal is within 10 degrees of an axis of the frame best
-  /// aligned with its faces (1 for a solid whose faces all lie along three directions, as most CAD
-  /// solids' do); that frame is the axes when the patches are the solid's faces.
-  double aligned_area = 0.;
-
-  /// The point of the solid's space at meccano coordinates `u` in [0,1]^3.
-  Vector to_solid(const Vector& u) const
-  {
-    Vector p = center;
-    for(int i = 0; i < 3; ++i)
-      for(int k = 0; k < 3; ++k) p[k] += (u[i] - 0.5) * size * cubes[i] * axes[i][k];
-    return p;
-  }
-
-  /// The area of the meccano's face of axis `axis` in cells (1 for each face of the cube).
-  double face_cells(int axis) const { return double(cubes[(axis + 1) % 3]) * cubes[(axis + 2) % 3]; }
-};
-
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// The cells of a box meccano for a solid of the given extents along the meccano's axes: the cube
 /// ({1, 1, 1}) unless the longest extent is at least `elongation` times the middle one. Otherwise the
 /// cells' edge is the shortest extent, or half the middle one for a flat solid (a blade gets two cells
@@ -76,7 +46,7 @@ inline std::array<unsigned, 3> meccano_cubes_for(const std::array<double, 3>& ex
   return cubes;
 }
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// The meccanos that `meccano_mesh_3()` tries in turn for a solid of the given extents, at most
 /// `count` of them and none twice: `meccano_cubes_for(extents, elongation)`, the cube, the box of
 /// `meccano_cubes_for(extents, 1)`, then blocks of 2 x 1 x 1, 2 x 2 x 1 and 3 x 2 x 2 cells along the
@@ -264,7 +234,7 @@ std::array<Vec3, 3> by_decreasing_extent(const TriangleMesh& tm, const std::arra
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// Places a cube in the closed surface `tm`: its centre is `center` when given, otherwise the sampled
 /// inside point farthest from the surface (a grid over the bounding box, then two finer grids around
 /// the best point); its size that of the largest cube with that centre whose circumscribed sphere is

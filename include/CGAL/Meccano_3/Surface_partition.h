@@ -8,7 +8,7 @@
 #ifndef CGAL_MECCANO_3_SURFACE_PARTITION_H
 #define CGAL_MECCANO_3_SURFACE_PARTITION_H
 
-#include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/Triangle_surface.h>
 #include <CGAL/Meccano_3/internal/conformal_flow.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
@@ -25,7 +25,7 @@
 namespace CGAL {
 namespace Meccano_3 {
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// A triangulated surface split into six patches, one per cube face. The triangulation is the input's,
 /// possibly refined (midpoint subdivision of a coarse input, splits of dividing edges): its geometry is
 /// the input surface's.
@@ -41,20 +41,7 @@ struct Surface_partition
   std::array<std::vector<std::uint32_t>, 12> borders;
 };
 
-/// \ingroup PkgMeccano3Ref
-/// Whether a labelling of the triangles is compatible with the cube, and why not.
-struct Partition_check
-{
-  bool compatible = false;
-  std::string problem;                 ///< empty when compatible
-  std::array<std::size_t, 6> patch_triangles{};
-  std::array<std::size_t, 6> patch_components{};
-  std::size_t corner_vertices = 0;     ///< vertices where three patches meet
-  std::size_t bad_vertices = 0;        ///< four or more patches, or a patch pinched at the vertex
-  std::size_t opposite_contacts = 0;   ///< edges between patches of opposite faces
-};
-
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// Options of `partition_surface()`.
 struct Partition_options
 {
@@ -78,27 +65,6 @@ struct Partition_options
   /// own faces, the cube's edges its sharp edges). The partition fails when those labels are not
   /// compatible after the repairs.
   bool label_by_normals = false;
-};
-
-/// \ingroup PkgMeccano3Ref
-/// Figures of `partition_surface()`.
-struct Partition_report
-{
-  Error_code status = Error_code::SUCCESS;
-  std::string message;
-  std::size_t input_triangles = 0, triangles = 0;
-  int subdivisions = 0;              ///< rounds of 1-to-4 subdivision of a coarse input
-  std::size_t split_edges = 0;       ///< dividing edges split for the face maps
-  int flow_steps = 0;
-  bool star_shaped = false;
-  double roundness = 0;
-  int rotations_tried = 0;
-  std::size_t relabelled_triangles = 0; ///< moved to a neighbouring patch by the repairs
-  double balance = 0;                ///< smallest over largest patch area, relative to its face's area
-  std::array<double, 3> stretch{{1., 1., 1.}}; ///< of the labelling box along each axis (1 for the cube)
-  bool by_normals = false;           ///< labelled by the triangles' normals, not by the flowed sphere
-  Partition_check check;
-  double seconds_flow = 0, seconds_labels = 0;
 };
 
 namespace internal {
@@ -369,15 +335,11 @@ inline void labels_around(const Triangle_surface& s, const std::vector<std::uint
   } while(h != start);
 }
 
-} // namespace internal
-
-/// \ingroup PkgMeccano3Ref
-/// Checks every condition of a cube-compatible partition of the closed surface `s` labelled by
-/// `label` (a cube face id per triangle); when compatible, fills the corners and borders of `out`.
-inline Partition_check check_partition(const internal::Triangle_surface& s, const std::vector<std::uint8_t>& label,
+// Checks every condition of a cube-compatible partition of the closed surface `s` labelled by
+// `label` (a cube face id per triangle); when compatible, fills the corners and borders of `out`.
+inline Partition_check check_partition(const Triangle_surface& s, const std::vector<std::uint8_t>& label,
                                        Surface_partition* out = nullptr)
 {
-  using namespace internal;
   Partition_check c;
   for(std::uint8_t l : label) ++c.patch_triangles[l - 1];
   std::uint32_t count = 0;
@@ -478,8 +440,6 @@ inline Partition_check check_partition(const internal::Triangle_surface& s, cons
   }
   return c;
 }
-
-namespace internal {
 
 // Splits every interior edge of a patch whose two ends lie on the same side of that patch: such an
 // edge would be mapped onto the side of the square, and its triangles flattened. Returns the count.
@@ -750,7 +710,7 @@ inline void label_by_flowed_sphere(const Triangle_surface& s, const std::vector<
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// Splits the closed genus-zero triangle surface (`points`, outward `triangles`) into six patches
 /// compatible with the cube. The surface is flowed to a sphere by conformalized mean curvature flow;
 /// the cube, centred on the sphere, labels each triangle by central projection; rotations of the cube

@@ -44,7 +44,7 @@ struct Tetrahedron_soup
   std::vector<int> boundary_patches;
 };
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// The C3T3 type the package fills by default: the one `CGAL::make_mesh_3()` produces for a
 /// `Polyhedral_mesh_domain_3` of a `Surface_mesh` with integer patch ids, so that the surface patch
 /// index of a boundary facet is its cube face id. Any C3T3 whose surface patch index is
@@ -134,7 +134,7 @@ std::vector<std::array<std::uint32_t, 3>> boundary_faces(const TetrahedronRange&
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// The faces of `tetrahedra` that belong to one tetrahedron only, oriented outward (for positively
 /// oriented tetrahedra), in the order of the tetrahedra. `overshared_faces` receives the number of
 /// faces shared by more than two tetrahedra, which a conforming mesh never has.
@@ -251,7 +251,7 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, const std::
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// Fills `c3t3` with the tetrahedra of `soup`, every cell in subdomain 1 and every boundary facet in
 /// the complex with its patch id. The triangulation is valid combinatorially (it is not Delaunay:
 /// never give it to Mesh_3's optimizers): its data structure is built directly as CGAL's tet-soup
@@ -266,7 +266,7 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3,
   return internal::tetrahedron_soup_to_c3t3(soup, internal::sorted_face_uses(soup.tetrahedra), c3t3, vertex_handles);
 }
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// The cells of `c3t3`'s complex as a soup: points in the order of the triangulation's vertices that
 /// the cells use, tetrahedra positively oriented as stored, and the complex's facets oriented out of
 /// the complex with their patch ids. `vertex_index` (optional) receives the index of every used vertex.

@@ -8,6 +8,7 @@
 #ifndef CGAL_MECCANO_3_MESH_QUALITY_H
 #define CGAL_MECCANO_3_MESH_QUALITY_H
 
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/internal/Unit_box.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
@@ -46,40 +47,19 @@
 
 namespace CGAL {
 namespace Meccano_3 {
-namespace internal {
 
-// The edges from p0 to p1, p2, p3 scaled by a power of two (exactly) so that their largest coordinate
-// is below 1: shape measures do not change, and their products neither overflow nor underflow
-// whatever the units.
-inline std::array<Vec3, 3> unit_size_edges(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3)
-{
-  std::array<Vec3, 3> e{p1 - p0, p2 - p0, p3 - p0};
-  double largest = 0;
-  for(const Vec3& v : e)
-    for(double x : v) largest = std::max(largest, std::abs(x));
-  if(largest > 0 && std::isfinite(largest)) {
-    int exponent;
-    std::frexp(largest, &exponent);
-    for(Vec3& v : e)
-      for(double& x : v) x = std::ldexp(x, -exponent);
-  }
-  return e;
-}
-
-} // namespace internal
-
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// The mean ratio of the tetrahedron (p0, p1, p2, p3): q = 12 (3|V|)^(2/3) / sum of the squared edge
 /// lengths, 1 for the regular tetrahedron. It carries the sign of the volume V, so that an inverted
 /// tetrahedron has q < 0 and a flat one q = 0. This equals Knupp's algebraic measure
 /// 3 sigma^(2/3) / |A W^-1|_F^2 used by the meccano paper.
-inline double mean_ratio(const internal::Vec3& p0, const internal::Vec3& p1, const internal::Vec3& p2,
-                         const internal::Vec3& p3)
+inline double mean_ratio(const std::array<double, 3>& p0, const std::array<double, 3>& p1,
+                         const std::array<double, 3>& p2, const std::array<double, 3>& p3)
 {
   return internal::signed_mean_ratio(p0, p1, p2, p3);
 }
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 template <class Point>
 double mean_ratio(const Point& p0, const Point& p1, const Point& p2, const Point& p3)
 {
@@ -87,20 +67,20 @@ double mean_ratio(const Point& p0, const Point& p1, const Point& p2, const Point
   return mean_ratio(to_vec(p0), to_vec(p1), to_vec(p2), to_vec(p3));
 }
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// The six interior dihedral angles of a tetrahedron in degrees, at the edges
 /// (0,1), (0,2), (0,3), (1,2), (1,3), (2,3). A flat tetrahedron has angles of 0 or 180.
-inline std::array<double, 6> dihedral_angles(const internal::Vec3& p0, const internal::Vec3& p1,
-                                             const internal::Vec3& p2, const internal::Vec3& p3)
+inline std::array<double, 6> dihedral_angles(const std::array<double, 3>& p0, const std::array<double, 3>& p1,
+                                             const std::array<double, 3>& p2, const std::array<double, 3>& p3)
 {
   using namespace internal;
-  const auto e = unit_size_edges(p0, p1, p2, p3);
+  Vec3 e[3] = {p1 - p0, p2 - p0, p3 - p0};
+  scale_to_unit_size(e);
   const Vec3 p[4] = {{0., 0., 0.}, e[0], e[1], e[2]};
-  static const int opposite_face[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
   Vec3 n[4]; // normal of the face opposite vertex k, pointing away from vertex k
   for(int k = 0; k < 4; ++k) {
-    const Vec3& a = p[opposite_face[k][0]];
-    n[k] = cross(p[opposite_face[k][1]] - a, p[opposite_face[k][2]] - a);
+    const Vec3& a = p[outward_face[k][0]];
+    n[k] = cross(p[outward_face[k][1]] - a, p[outward_face[k][2]] - a);
     if(dot(n[k], p[k] - a) > 0) n[k] = {-n[k][0], -n[k][1], -n[k][2]};
   }
   // The dihedral angle at edge (i, j) lies between the faces opposite the two other vertices.
@@ -117,28 +97,13 @@ inline std::array<double, 6> dihedral_angles(const internal::Vec3& p0, const int
   return angles;
 }
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 template <class Point>
 std::array<double, 6> dihedral_angles(const Point& p0, const Point& p1, const Point& p2, const Point& p3)
 {
   using internal::to_vec;
   return dihedral_angles(to_vec(p0), to_vec(p1), to_vec(p2), to_vec(p3));
 }
-
-/// \ingroup PkgMeccano3Ref
-/// Figures of a tetrahedral mesh. Inverted and degenerate tetrahedra are decided with CGAL's exact
-/// orientation predicate; the mean ratio statistics are signed (an inverted tetrahedron counts with
-/// q < 0); the histogram counts the positive qualities in 20 bins of width 0.05.
-struct Mesh_quality
-{
-  std::size_t tetrahedra = 0, vertices = 0;
-  std::size_t inverted = 0, degenerate = 0;
-  double min_mean_ratio = 0., mean_mean_ratio = 0.;
-  std::size_t below_0_1 = 0, below_0_2 = 0, below_0_3 = 0;
-  std::array<std::size_t, 20> histogram{};
-  double min_dihedral_angle = 0., max_dihedral_angle = 0.; ///< degrees
-  bool valid() const { return tetrahedra > 0 && inverted == 0 && degenerate == 0; }
-};
 
 /// \ingroup PkgMeccano3Ref
 /// Measures the tetrahedra (quadruples of indices into `points`).
@@ -219,20 +184,6 @@ Mesh_quality measure_mesh_quality(const C3T3& c3t3)
   return measure_mesh_quality(soup.points, soup.tetrahedra);
 }
 
-/// \ingroup PkgMeccano3Ref
-/// The topology of the boundary of a tetrahedral mesh: the faces of one tetrahedron only, which must
-/// form a closed manifold surface, and the faces of more than two tetrahedra, which must not exist.
-struct Boundary_check
-{
-  std::size_t boundary_triangles = 0, boundary_vertices = 0, boundary_edges = 0;
-  std::size_t overshared_faces = 0;   ///< faces of more than two tetrahedra
-  std::size_t border_edges = 0;       ///< boundary edges of one boundary triangle only
-  std::size_t non_manifold_edges = 0, non_manifold_vertices = 0;
-  std::size_t components = 0;
-  bool closed() const { return boundary_triangles > 0 && border_edges == 0; }
-  bool manifold() const { return overshared_faces == 0 && non_manifold_edges == 0 && non_manifold_vertices == 0; }
-};
-
 namespace internal {
 
 // `check_boundary()` with the sorted face uses of the tetrahedra.
@@ -258,7 +209,7 @@ Boundary_check check_boundary(std::size_t number_of_points, const TetrahedronRan
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 template <class TetrahedronRange>
 Boundary_check check_boundary(std::size_t number_of_points, const TetrahedronRange& tetrahedra)
 {
@@ -303,7 +254,7 @@ double max_distance_to_mesh(std::vector<Point> samples, const TriangleMesh& tm)
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// The two-sided approximate Hausdorff distance between the triangles (indices into `points`) and
 /// `surface`, sampled as `PMP::approximate_Hausdorff_distance()` does: about `samples` points are
 /// drawn on each side (with a fixed seed, so the figure is reproducible) besides the vertices and

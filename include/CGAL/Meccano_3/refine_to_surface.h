@@ -9,7 +9,7 @@
 #define CGAL_MECCANO_3_REFINE_TO_SURFACE_H
 
 #include <CGAL/Meccano_3/Cube_surface_map.h>
-#include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Nested_tetrahedral_mesh.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
 #include <CGAL/Meccano_3/internal/distance_to_triangle.h>
@@ -28,7 +28,7 @@
 namespace CGAL {
 namespace Meccano_3 {
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// How the approximation of the surface by the image of a boundary face F is measured, F's vertices
 /// being mapped by phi and F's image being the triangle L_F(F) of their images.
 enum class Surface_error
@@ -47,7 +47,7 @@ enum class Surface_error
   GEOMETRIC
 };
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// Options of `refine_to_surface()`.
 struct Surface_refinement_options
 {
@@ -72,21 +72,6 @@ struct Surface_refinement_options
   /// Checked after every round's measure: the refinement stops with `INTERRUPTED` when it returns
   /// true, and the report holds the figures of the mesh as it is.
   std::function<bool()> stop_requested;
-};
-
-/// \ingroup PkgMeccano3Ref
-/// Figures of `refine_to_surface()`.
-struct Surface_refinement_report
-{
-  Error_code status = Error_code::SUCCESS;
-  std::string message;
-  int rounds = 0;              ///< marking rounds
-  int max_level = 0;           ///< of the leaves
-  std::size_t tetrahedra = 0, vertices = 0, boundary_faces = 0, boundary_vertices = 0;
-  std::size_t surface_points = 0; ///< surface vertices whose approximation was checked
-  double max_error = 0;        ///< largest distance |p - L_F(phi^-1(p))| over the final boundary faces
-  int max_level_jump = 0;      ///< largest level difference between face-adjacent leaves
-  double seconds = 0;
 };
 
 namespace internal {
@@ -519,7 +504,7 @@ private:
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// Refines `mesh` (the nested mesh of the unit cube) until the image by `map` of its boundary
 /// triangulation approximates the surface within `options.tolerance`, as measured by
 /// `options.measure` (see `Surface_error`): for every boundary face F, at every surface vertex whose

@@ -8,7 +8,7 @@
 #ifndef CGAL_MECCANO_3_SURFACE_DIAGNOSIS_H
 #define CGAL_MECCANO_3_SURFACE_DIAGNOSIS_H
 
-#include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
 #include <CGAL/Meccano_3/internal/surface_file_counts.h>
 
@@ -39,36 +39,6 @@
 
 namespace CGAL {
 namespace Meccano_3 {
-
-/// \ingroup PkgMeccano3Ref
-/// The verdict on an input surface and the figures behind it.
-struct Surface_diagnosis
-{
-  Error_code status = Error_code::SUCCESS;
-  std::string message;            ///< the verdict in words, with the figures
-  std::vector<std::string> notes; ///< what was repaired without refusing the input
-
-  std::size_t input_points = 0, input_polygons = 0;
-  std::size_t merged_points = 0;         ///< exact duplicates merged (STL files repeat every vertex)
-  std::size_t isolated_points = 0;       ///< points used by no face, dropped
-  std::size_t triangulated_polygons = 0; ///< polygons with more than 3 vertices, split into triangles
-  std::size_t reoriented_polygons = 0;   ///< faces flipped to agree with their neighbours
-  bool reversed_inward_orientation = false; ///< the whole surface faced inward and was reversed
-
-  std::size_t vertices = 0, edges = 0, faces = 0; ///< of the triangulated surface
-  std::size_t border_edges = 0, border_cycles = 0;
-  std::size_t non_manifold_edges = 0;    ///< edges with more than two faces
-  std::size_t non_manifold_vertices = 0; ///< vertices whose faces form more than one fan
-  bool orientable = true;
-  std::size_t components = 0;
-  int genus = -1;                        ///< sum over the components; -1 when not computed
-  std::size_t degenerate_faces = 0;      ///< zero area, or fewer than three distinct vertices
-  std::size_t non_simple_polygons = 0;   ///< polygons of more than 4 vertices that cannot be triangulated
-  std::size_t self_intersecting_pairs = 0;
-  bool self_intersections_checked = false;
-
-  bool accepted() const { return status == Error_code::SUCCESS; }
-};
 
 namespace internal {
 
@@ -238,7 +208,7 @@ inline void set_topology(const Polygon_soup_topology& t, Surface_diagnosis& d)
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// Diagnoses a polygon soup and, when it is accepted, fills `out` with the triangulated surface,
 /// oriented outward. Exact duplicate points are merged and unused points dropped; polygons with more
 /// than three vertices are triangulated; an inward or inconsistent orientation is fixed. Each of these
@@ -389,7 +359,7 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
   return d;
 }
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// Reads any file that `CGAL::IO::read_polygon_soup()` reads (OFF, OBJ, STL, PLY, ...) and
 /// diagnoses it as `diagnose_polygon_soup()` does.
 template <class TriangleMesh>
@@ -498,7 +468,7 @@ Surface_diagnosis copy_diagnosed_surface(const FaceGraph& surface, const Surface
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// Diagnoses a surface the caller already holds in any face graph; `out` receives the accepted,
 /// triangulated, outward-oriented copy.
 template <class FaceGraph, class TriangleMesh, class VertexPointMap>
@@ -512,7 +482,7 @@ Surface_diagnosis diagnose_surface(const FaceGraph& surface, TriangleMesh& out, 
   return diagnose_polygon_soup(std::move(points), std::move(polygons), out);
 }
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 template <class FaceGraph, class TriangleMesh>
 Surface_diagnosis diagnose_surface(const FaceGraph& surface, TriangleMesh& out)
 {

@@ -22,7 +22,7 @@
 namespace CGAL {
 namespace Meccano_3 {
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// Where a point lies on a triangle mesh: the triangle (its face index), its three vertices (their
 /// indices: the source and the target of `halfedge(f)`, then the target of the next halfedge, as in
 /// `Polygon_mesh_processing::locate()`) and the point's barycentric coordinates with respect to them. `triangle == Surface_location::none` for a point not located (an
@@ -35,7 +35,7 @@ struct Surface_location
   std::array<double, 3> barycentric{{0., 0., 0.}};
 };
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Mesh
 /// The boundary correspondence of `soup`, a mesh of the solid bounded by `surface`: for every vertex of
 /// its boundary triangles, the triangle of `surface` it lies on and its barycentric coordinates there;
 /// `Surface_location::none` for the other vertices. A meccano mesh's boundary vertices lie on the

@@ -9,6 +9,7 @@
 #ifndef CGAL_MECCANO_3_UNTANGLE_AND_SMOOTH_H
 #define CGAL_MECCANO_3_UNTANGLE_AND_SMOOTH_H
 
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
@@ -80,22 +81,7 @@ struct Untangling_options
   bool parallel = true;         ///< colour the vertices and move those of a colour in parallel (TBB)
 };
 
-/// \ingroup PkgMeccano3Ref
-/// Figures of `untangle_and_smooth()`.
-struct Untangling_report
-{
-  std::size_t inverted_before = 0, inverted_after = 0;
-  double min_quality_before = 0, mean_quality_before = 0;
-  double min_quality_after = 0, mean_quality_after = 0;
-  int sweeps = 0;
-  int colours = 0;
-  std::vector<std::size_t> inverted_per_sweep;
-  std::vector<double> min_quality_per_sweep;
-  std::vector<std::size_t> moved_per_sweep; ///< vertices the sweep visited
-  double seconds = 0;
-};
-
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// The sliding constraint of meshes without SLIDING vertices (they stay where they are).
 struct No_sliding
 {
@@ -308,7 +294,7 @@ inline bool newton_direction(double (*H)[3], const Vec3& g, int n, Vec3& d)
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// What `untangle_and_smooth()` builds on a mesh (its vertex stars, the colouring of its movable
 /// vertices, the quality of every tetrahedron) kept from one `run()` to the next, so that runs with
 /// other options over the same vertices (sweeps with a higher power after the first ones, say) do

@@ -10,6 +10,7 @@
 #ifndef CGAL_MECCANO_3_UNTANGLE_GLOBALLY_H
 #define CGAL_MECCANO_3_UNTANGLE_GLOBALLY_H
 
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
@@ -26,7 +27,7 @@
 namespace CGAL {
 namespace Meccano_3 {
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// Options of `untangle_globally()`.
 struct Global_untangling_options
 {
@@ -42,17 +43,6 @@ struct Global_untangling_options
   /// The whole run stops after this many evaluations of a tetrahedron's energy (about 20 ns each):
   /// its cost is bounded whatever the region.
   double max_tetrahedron_evaluations = 1e7;
-};
-
-/// \ingroup PkgMeccano3Ref
-/// Figures of `untangle_globally()`.
-struct Global_untangling_report
-{
-  std::size_t inverted_before = 0, inverted_after = 0; ///< in the region
-  std::size_t free_vertices = 0, tetrahedra = 0;       ///< of the region
-  int solves = 0, iterations = 0;
-  double min_determinant = 0;  ///< smallest det J after, relative to the reference
-  double seconds = 0;
 };
 
 namespace internal {
@@ -301,7 +291,7 @@ inline double lowered_epsilon(double epsilon, double min_det, double s)
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// Untangles the mesh (`points`, `tetrahedra`, positively oriented when valid) by moving the FREE
 /// vertices near its inverted tetrahedra all at once. Each tetrahedron t has a reference, its own
 /// shape at `reference` (for the meccano, its tetrahedron in the box), scaled so that the region's

@@ -9,7 +9,7 @@
 #define CGAL_MECCANO_3_VOLUME_MAP_H
 
 #include <CGAL/Meccano_3/Cube_surface_map.h>
-#include <CGAL/Meccano_3/Error_code.h>
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
@@ -47,7 +47,7 @@ inline std::size_t count_inverted(const std::vector<Vec3>& positions,
 
 } // namespace internal
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// Moves every vertex of the boundary triangles (on the cube faces `boundary_patches`) from its cube
 /// point `cube_points[v]` to its image on the surface. The boundary triangles give the order and the hints
 /// of the point location, so each query is a short walk.
@@ -68,17 +68,7 @@ void map_boundary_to_surface(const Cube_surface_map<K>& map, const std::vector<s
   }
 }
 
-/// \ingroup PkgMeccano3Ref
-/// Figures of `harmonic_relocation()`.
-struct Relocation_report
-{
-  Error_code status = Error_code::SUCCESS;
-  std::string message;
-  std::size_t free_vertices = 0;
-  double seconds = 0;
-};
-
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3Stages
 /// Moves the vertices not `fixed` to the discrete harmonic extension of the fixed ones: for each
 /// free vertex i, sum_j w_ij (x_j - x_i) = 0, with the stiffness (cotangent) weights
 /// w_ij = -N_i.N_j / (9 V) of the tetrahedra of the `reference` positions (N_i the outward area

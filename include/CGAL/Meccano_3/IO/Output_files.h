@@ -25,7 +25,7 @@ namespace CGAL {
 namespace Meccano_3 {
 namespace IO {
 
-/// \ingroup PkgMeccano3Ref
+/// \ingroup PkgMeccano3IO
 /// Files written together: `write()` writes each one to a temporary file next to its target (flushed
 /// and closed, its stream state checked), `commit()` renames them all over their targets. Until then,
 /// and whenever a write fails, no target is touched; the temporaries left are removed by `discard()`

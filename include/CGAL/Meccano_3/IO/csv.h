@@ -24,8 +24,7 @@ namespace IO {
 /// same double. The vertices not located (inner ones) are left out.
 inline bool write_surface_locations_csv(std::ostream& os, const std::vector<Surface_location>& locations)
 {
-  {
-    internal::Text_writer out(os);
+  return internal::write_text(os, [&](internal::Text_writer& out) {
     out << "vertex,triangle,v0,v1,v2,b0,b1,b2\n";
     for(std::size_t i = 0; i < locations.size(); ++i) {
       const Surface_location& l = locations[i];
@@ -33,8 +32,7 @@ inline bool write_surface_locations_csv(std::ostream& os, const std::vector<Surf
       out << i << "," << l.triangle << "," << l.vertices[0] << "," << l.vertices[1] << "," << l.vertices[2] << ","
           << l.barycentric[0] << "," << l.barycentric[1] << "," << l.barycentric[2] << "\n";
     }
-  }
-  return bool(os);
+  });
 }
 
 } // namespace IO

@@ -7,6 +7,7 @@
 #ifndef CGAL_MECCANO_3_IO_GMSH_H
 #define CGAL_MECCANO_3_IO_GMSH_H
 
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/internal/Text_writer.h>
 
@@ -29,8 +30,8 @@ namespace IO {
 /// "-Z"), as `write_gmsh()` writes it.
 inline std::string cube_face_name(int id)
 {
-  static const char* names[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
-  return id >= 1 && id <= 6 ? std::string("cube face ") + names[id - 1] : "patch " + std::to_string(id);
+  const Cube_face face = cube_face(id);
+  return face != Cube_face::NONE ? std::string("cube face ") + face_name(face) : "patch " + std::to_string(id);
 }
 
 /// \ingroup PkgMeccano3IO
@@ -67,8 +68,7 @@ bool write_gmsh(std::ostream& os, const Tetrahedron_soup<Point>& soup)
       hi[a] = std::max(hi[a], c[a]);
     }
   }
-  {
-    internal::Text_writer out(os);
+  return internal::write_text(os, [&](internal::Text_writer& out) {
     auto box = [&] { out << lo[0] << " " << lo[1] << " " << lo[2] << " " << hi[0] << " " << hi[1] << " " << hi[2]; };
     out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n" << patches.size() + 1 << "\n";
     std::vector<int> tags;
@@ -104,8 +104,7 @@ bool write_gmsh(std::ostream& os, const Tetrahedron_soup<Point>& soup)
     for(const auto& t : soup.tetrahedra)
       out << tag++ << " " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << t[3] + 1 << "\n";
     out << "$EndElements\n";
-  }
-  return bool(os);
+  });
 }
 
 } // namespace IO

@@ -26,8 +26,7 @@ namespace IO {
 template <class Point>
 bool write_medit(std::ostream& os, const Tetrahedron_soup<Point>& soup)
 {
-  {
-    internal::Text_writer out(os);
+  return internal::write_text(os, [&](internal::Text_writer& out) {
     out << "MeshVersionFormatted 2\nDimension 3\nVertices\n" << soup.points.size() << "\n";
     for(const Point& p : soup.points) out.point(p) << " 0\n";
     out << "Triangles\n" << soup.boundary_triangles.size() << "\n";
@@ -39,8 +38,7 @@ bool write_medit(std::ostream& os, const Tetrahedron_soup<Point>& soup)
     out << "Tetrahedra\n" << soup.tetrahedra.size() << "\n";
     for(const auto& t : soup.tetrahedra) out << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << t[3] + 1 << " 1\n";
     out << "End\n";
-  }
-  return bool(os);
+  });
 }
 
 /// \ingroup PkgMeccano3IO

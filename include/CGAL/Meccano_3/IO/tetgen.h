@@ -26,13 +26,11 @@ namespace IO {
 template <class Point>
 bool write_tetgen_node(std::ostream& os, const Tetrahedron_soup<Point>& soup)
 {
-  {
-    internal::Text_writer out(os);
+  return internal::write_text(os, [&](internal::Text_writer& out) {
     out << soup.points.size() << " 3 0 0\n";
     std::size_t i = 1;
     for(const Point& p : soup.points) (out << i++ << " ").point(p) << "\n";
-  }
-  return bool(os);
+  });
 }
 
 /// \ingroup PkgMeccano3IO
@@ -40,14 +38,12 @@ bool write_tetgen_node(std::ostream& os, const Tetrahedron_soup<Point>& soup)
 template <class Point>
 bool write_tetgen_ele(std::ostream& os, const Tetrahedron_soup<Point>& soup)
 {
-  {
-    internal::Text_writer out(os);
+  return internal::write_text(os, [&](internal::Text_writer& out) {
     out << soup.tetrahedra.size() << " 4 1\n";
     std::size_t i = 1;
     for(const auto& t : soup.tetrahedra)
       out << i++ << " " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " " << t[3] + 1 << " 1\n";
-  }
-  return bool(os);
+  });
 }
 
 /// \ingroup PkgMeccano3IO
@@ -56,16 +52,14 @@ bool write_tetgen_ele(std::ostream& os, const Tetrahedron_soup<Point>& soup)
 template <class Point>
 bool write_tetgen_face(std::ostream& os, const Tetrahedron_soup<Point>& soup)
 {
-  {
-    internal::Text_writer out(os);
+  return internal::write_text(os, [&](internal::Text_writer& out) {
     out << soup.boundary_triangles.size() << " 1\n";
     for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
       const auto& t = soup.boundary_triangles[i];
       out << i + 1 << " " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << " "
           << (i < soup.boundary_patches.size() ? soup.boundary_patches[i] : 0) << "\n";
     }
-  }
-  return bool(os);
+  });
 }
 
 namespace internal {

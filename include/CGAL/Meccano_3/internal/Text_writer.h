@@ -56,6 +56,17 @@ private:
   std::string buffer_;
 };
 
+// What `write(out)` puts into a Text_writer `out` on `os`, flushed; true when `os` took it all.
+template <class Write>
+bool write_text(std::ostream& os, Write write)
+{
+  {
+    Text_writer out(os);
+    write(out);
+  }
+  return bool(os);
+}
+
 } // namespace internal
 
 } // namespace IO

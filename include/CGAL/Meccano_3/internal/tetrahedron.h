@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace CGAL {
 namespace Meccano_3 {
@@ -27,12 +28,11 @@ inline double orientation_determinant(const Vec3& a, const Vec3& b, const Vec3& 
 // normal points out of the tetrahedron.
 constexpr int outward_face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 
-// The mean ratio q = 12 (3|V|)^(2/3) / (sum of the squared edge lengths), 1 for the regular
-// tetrahedron, with the sign of the volume (0 for a flat one). Edges of extreme length are first
-// scaled by a power of two (exactly, so q does not change) to keep the products finite.
-inline double signed_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+// Scales the edge vectors `e` by one power of two (exactly: no shape measure changes) when their
+// largest coordinate is outside [2^-60, 2^60], so that products of a few of them stay finite and normal.
+template <std::size_t N>
+void scale_to_unit_size(Vec3 (&e)[N])
 {
-  Vec3 e[6] = {b - a, c - a, d - a, c - b, d - b, d - c};
   double largest = 0;
   for(const Vec3& v : e)
     for(double x : v) largest = std::max(largest, std::abs(x));
@@ -42,6 +42,15 @@ inline double signed_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, con
     for(Vec3& v : e)
       for(double& x : v) x = std::ldexp(x, -exponent);
   }
+}
+
+// The mean ratio q = 12 (3|V|)^(2/3) / (sum of the squared edge lengths), 1 for the regular
+// tetrahedron, with the sign of the volume (0 for a flat one). Edges of extreme length are first
+// scaled by a power of two (exactly, so q does not change) to keep the products finite.
+inline double signed_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  Vec3 e[6] = {b - a, c - a, d - a, c - b, d - b, d - c};
+  scale_to_unit_size(e);
   const double det = dot(e[0], cross(e[1], e[2]));
   if(det == 0) return 0.;
   const double squares =

@@ -1,10 +1,11 @@
 // Copyright (c) 2026 The Meccano_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// A small streaming JSON writer for the figures the package reports (statistics files, benchmarks).
+// A small streaming JSON writer for the figures the programs report (the command's statistics file,
+// the Python module's dictionaries, the benchmarks).
 
-#ifndef CGAL_MECCANO_3_IO_JSON_WRITER_H
-#define CGAL_MECCANO_3_IO_JSON_WRITER_H
+#ifndef MECCANO_3_PROGRAMS_JSON_WRITER_H
+#define MECCANO_3_PROGRAMS_JSON_WRITER_H
 
 #include <cmath>
 #include <cstdio>
@@ -16,7 +17,6 @@ namespace CGAL {
 namespace Meccano_3 {
 namespace IO {
 
-/// \ingroup PkgMeccano3IO
 /// Writes nested objects and arrays with one member per line; numbers keep 17 significant digits,
 /// non-finite numbers become `null`.
 class Json_writer
@@ -124,4 +124,4 @@ private:
 } // namespace Meccano_3
 } // namespace CGAL
 
-#endif // CGAL_MECCANO_3_IO_JSON_WRITER_H
+#endif // MECCANO_3_PROGRAMS_JSON_WRITER_H

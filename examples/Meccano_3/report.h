@@ -1,21 +1,33 @@
 // Copyright (c) 2026 The Meccano_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The package's reports as JSON members.
+// What the programs (the command, the Python module, the benchmarks) report: the package's reports
+// as JSON members, and the command's exit status of a code.
 
-#ifndef CGAL_MECCANO_3_IO_REPORT_JSON_H
-#define CGAL_MECCANO_3_IO_REPORT_JSON_H
+#ifndef MECCANO_3_PROGRAMS_REPORT_H
+#define MECCANO_3_PROGRAMS_REPORT_H
 
-#include <CGAL/Meccano_3/IO/Json_writer.h>
+#include "Json_writer.h"
+
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/mesh_quality.h>
 #include <CGAL/Meccano_3/surface_diagnosis.h>
 
 namespace CGAL {
 namespace Meccano_3 {
+
+// The exit status of the command-line program for a code: 0 success, 3 unreadable input,
+// 4 input refused, 5 meshing failed (2 is kept for usage errors).
+inline int exit_status(Error_code code)
+{
+  if(code == Error_code::SUCCESS) return 0;
+  if(code == Error_code::UNREADABLE_INPUT || code == Error_code::EMPTY_INPUT) return 3;
+  if(is_input_error(code)) return 4;
+  return 5;
+}
+
 namespace IO {
 
-/// \ingroup PkgMeccano3IO
 inline void write_json(Json_writer& w, const char* key, const Mesh_quality& m)
 {
   w.begin_object(key)
@@ -34,7 +46,6 @@ inline void write_json(Json_writer& w, const char* key, const Mesh_quality& m)
     .end_object();
 }
 
-/// \ingroup PkgMeccano3IO
 inline void write_json(Json_writer& w, const char* key, const Boundary_check& b)
 {
   w.begin_object(key)
@@ -51,7 +62,6 @@ inline void write_json(Json_writer& w, const char* key, const Boundary_check& b)
     .end_object();
 }
 
-/// \ingroup PkgMeccano3IO
 inline void write_json(Json_writer& w, const char* key, const Surface_diagnosis& d)
 {
   w.begin_object(key)
@@ -74,7 +84,6 @@ inline void write_json(Json_writer& w, const char* key, const Surface_diagnosis&
     .end_object();
 }
 
-/// \ingroup PkgMeccano3IO
 inline void write_json(Json_writer& w, const char* key, const Untangling_report& u)
 {
   w.begin_object(key)
@@ -163,7 +172,6 @@ inline void write_global_untangling_json(Json_writer& w, const std::vector<Globa
   w.end_array();
 }
 
-/// \ingroup PkgMeccano3IO
 /// Every figure of a run of `meccano_mesh_3()`.
 inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
 {
@@ -189,10 +197,10 @@ inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
   write_json(w, "optimization_sliding_boundary", r.sliding);
   write_global_untangling_json(w, r.global_untangling);
   w.value("repair_rounds", r.repair_rounds).value("repaired_tetrahedra", r.repaired_tetrahedra);
-  w.value("tetrahedra", r.tetrahedra)
-    .value("vertices", r.vertices)
-    .value("boundary_triangles", r.boundary_triangles)
-    .value("boundary_vertices", r.boundary_vertices)
+  w.value("tetrahedra", r.quality.tetrahedra)
+    .value("vertices", r.quality.vertices)
+    .value("boundary_triangles", r.boundary.boundary_triangles)
+    .value("boundary_vertices", r.boundary.boundary_vertices)
     .value("levels", r.levels);
   write_json(w, "quality", r.quality);
   write_json(w, "boundary", r.boundary);
@@ -207,4 +215,4 @@ inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
 } // namespace Meccano_3
 } // namespace CGAL
 
-#endif // CGAL_MECCANO_3_IO_REPORT_JSON_H
+#endif // MECCANO_3_PROGRAMS_REPORT_H
