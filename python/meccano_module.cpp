@@ -120,7 +120,7 @@ py::dict mesh_surface(const Surface& surface, const M3::Surface_diagnosis& diagn
       threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
 #endif
     result = CGAL::meccano_mesh_3(surface, c3t3,
-                                  M3::parameters::parametrization_map(boost::make_assoc_property_map(cube_of))
+                                  M3::parameters::parameterization_map(boost::make_assoc_property_map(cube_of))
                                     .relative_tolerance(o.relative_tolerance)
                                     .tolerance(o.tolerance.value_or(0.))
                                     .max_level(o.max_level)
@@ -251,7 +251,7 @@ py::tuple untangle(const Array<double>& points, const Array<std::int64_t>& tetra
 PYBIND11_MODULE(meccano, m)
 {
   m.doc() = "The meccano method (Meccano_3): a tetrahedral mesh of a closed genus-zero solid and its volume "
-            "parametrization onto a cube.";
+            "parameterization onto a cube.";
   // The error type: `code` is the error's name, its message has the figures.
   py::exec("class MeccanoError(RuntimeError):\n"
            "    \"\"\"A refused input or a failed run; `code` is the error's name (not_closed, ...).\"\"\"\n"

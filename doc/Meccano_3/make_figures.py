@@ -156,7 +156,7 @@ def run(surface):
     """Every output of a run of meccano_mesh_3 on `surface`, read back."""
     with tempfile.TemporaryDirectory() as work:
         out = lambda name: os.path.join(work, name)
-        subprocess.run([PROGRAM, surface, "-o", out("mesh.mesh"), "--parametrization", out("cube.mesh"),
+        subprocess.run([PROGRAM, surface, "-o", out("mesh.mesh"), "--parameterization", out("cube.mesh"),
                         "--stats", out("stats.json"), "--patches", out("patches.ply"),
                         "--flattened", out("flat.off"), "--quiet"], check=True)
         return (read_ply_patches(out("patches.ply")), read_off(out("flat.off")), read_medit(out("mesh.mesh")),
@@ -167,7 +167,7 @@ def box_figure(surface):
     """The box meccano of an elongated solid: its partition, the box's mesh, the solid's mesh."""
     (vertices, triangles, patches), _, (mesh_vertices, boundary, references, _), (cube_vertices, _, _, _), stats = run(surface)
     cubes = np.array(stats["result"]["meccano"]["cubes"])
-    box_vertices = cube_vertices * cubes  # the parametrization is the box scaled to [0,1]^3
+    box_vertices = cube_vertices * cubes  # the parameterization is the box scaled to [0,1]^3
     fig = plt.figure(figsize=(12, 4))
     panels = [(vertices, triangles, PATCH_COLOURS[patches - 1], False, "the partition"),
               (box_vertices, boundary, PATCH_COLOURS[references - 1], True,
@@ -244,7 +244,7 @@ def main():
     # Cross-sections through the middle of the solid and of the cube, coloured by mean ratio.
     quality = mean_ratio(mesh_vertices[tetrahedra])
     fig, axes = plt.subplots(1, 2, figsize=(10, 5))
-    for ax, (points, title) in zip(axes, [(mesh_vertices, "the mesh of the solid"), (cube_vertices, "its parametrization in the cube")]):
+    for ax, (points, title) in zip(axes, [(mesh_vertices, "the mesh of the solid"), (cube_vertices, "its parameterization in the cube")]):
         axis = 1
         # Just off the middle: the cube mesh has whole faces in the middle plane.
         level = points[:, axis].min() + 0.5003 * (points[:, axis].max() - points[:, axis].min())

@@ -4,7 +4,7 @@ target_link_libraries(meccano_mesh_3 PRIVATE CGAL::Meccano_3)
 install(TARGETS meccano_mesh_3 RUNTIME DESTINATION bin)
 
 # Short examples of the API; the test suite runs each of them.
-foreach(example mesh_a_file named_parameters volume_parametrization untangle_a_mesh adaptive_refinement)
+foreach(example mesh_a_file named_parameters volume_parameterization untangle_a_mesh adaptive_refinement)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL::Meccano_3)
   # CGAL::data_file_path() finds CGAL's data set extracted into the build tree: from the example's

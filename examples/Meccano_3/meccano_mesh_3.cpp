@@ -54,7 +54,7 @@ namespace M3 = CGAL::Meccano_3;
 
 struct Options
 {
-  std::string input, mesh_file, vtu_file, msh_file, tetgen_prefix, parametrization_file, correspondence_file,
+  std::string input, mesh_file, vtu_file, msh_file, tetgen_prefix, parameterization_file, correspondence_file,
     stats_file, patches_file, flattened_file;
   std::optional<double> tolerance, relative_tolerance, size, max_memory_gib, max_work;
   std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds;
@@ -74,7 +74,7 @@ std::string number_text(double x)
 // The options' defaults are the library's.
 const std::string usage = std::string() +
   "usage: meccano_mesh_3 INPUT [-o OUT.mesh] [--vtu OUT.vtu] [--msh OUT.msh] [--tetgen PREFIX]\n"
-  "                      [--parametrization OUT_CUBE.mesh] [--correspondence OUT.csv]\n"
+  "                      [--parameterization OUT_CUBE.mesh] [--correspondence OUT.csv]\n"
   "                      [--tolerance ABS | --relative-tolerance REL] [--size H] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
   "                      [--repair-rounds R] [--max-work W] [--no-sliding] [--cubes N0,N1,N2]\n"
@@ -86,7 +86,7 @@ const std::string usage = std::string() +
   "                         \"solid\", physical surfaces 1 to 6 the cube faces\n"
   "  --tetgen PREFIX        the mesh as TetGen's PREFIX.node, PREFIX.ele and PREFIX.face (face marker =\n"
   "                         cube face id)\n"
-  "  --parametrization F    the same tetrahedra with every vertex at its point of the unit cube\n"
+  "  --parameterization F   the same tetrahedra with every vertex at its point of the unit cube\n"
   "  --correspondence F     for each boundary vertex, the input triangle it lies on and its barycentric\n"
   "                         coordinates there (CSV: vertex,triangle,v0,v1,v2,b0,b1,b2, all from 0)\n"
   "  --tolerance ABS        surface approximation tolerance, in the input's units\n"
@@ -137,7 +137,8 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
     return x;
   };
   for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
+    // --parametrization: the option's former spelling.
+    const std::string a = std::string(argv[i]) == "--parametrization" ? "--parameterization" : argv[i];
     const char* v = nullptr;
     if(a == "-h" || a == "--help") {
       error.clear();
@@ -146,7 +147,7 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
     else if(a == "--hausdorff") o.hausdorff = true;
     else if(a == "--quiet") o.quiet = true;
     else if(a == "--no-sliding") o.no_sliding = true;
-    else if(a == "-o" || a == "--vtu" || a == "--msh" || a == "--tetgen" || a == "--parametrization" ||
+    else if(a == "-o" || a == "--vtu" || a == "--msh" || a == "--tetgen" || a == "--parameterization" ||
             a == "--correspondence" || a == "--stats" || a == "--patches" || a == "--flattened") {
       if(!(v = value(i))) return std::nullopt;
       (a == "-o"                ? o.mesh_file
@@ -157,7 +158,7 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--stats"         ? o.stats_file
        : a == "--patches"       ? o.patches_file
        : a == "--flattened"     ? o.flattened_file
-                                : o.parametrization_file) = v;
+                                : o.parameterization_file) = v;
     } else if(a == "--tolerance" || a == "--relative-tolerance" || a == "--size" || a == "--max-memory" ||
                a == "--max-work") {
       if(!(v = value(i))) return std::nullopt;
@@ -216,7 +217,7 @@ bool distinct_paths(const Options& o, std::string& error)
   namespace fs = std::filesystem;
   std::vector<std::pair<std::string, std::string>> outputs = {
     {"-o", o.mesh_file},           {"--vtu", o.vtu_file},         {"--msh", o.msh_file},
-    {"--parametrization", o.parametrization_file},                {"--correspondence", o.correspondence_file},
+    {"--parameterization", o.parameterization_file},                {"--correspondence", o.correspondence_file},
     {"--stats", o.stats_file},
     {"--patches", o.patches_file}, {"--flattened", o.flattened_file}};
   if(!o.tetgen_prefix.empty())
@@ -374,7 +375,7 @@ int run(int argc, char** argv)
     run_phase = std::string("while meshing (after the ") + M3::stage_name(stage) + ")";
     if(!o.quiet) std::fprintf(stderr, "  %-17s %7.3f s\n", M3::stage_name(stage), r.seconds_of(stage));
   };
-  auto np = M3::parameters::parametrization_map(boost::make_assoc_property_map(cube_of))
+  auto np = M3::parameters::parameterization_map(boost::make_assoc_property_map(cube_of))
               .surface_map_output(&map)
               .visitor(progress)
               .relative_tolerance(o.relative_tolerance.value_or(M3::defaults::relative_tolerance))
@@ -414,7 +415,7 @@ int run(int argc, char** argv)
     return M3::exit_status(result.status);
   }
 
-  // The mesh as a soup (the C3T3's order), its parametrization, and the distance to the input if asked.
+  // The mesh as a soup (the C3T3's order), its parameterization, and the distance to the input if asked.
   const auto write_start = std::chrono::steady_clock::now();
   M3::Tetrahedron_soup<K::Point_3> soup, cube;
   boost::unordered_map<C3T3::Vertex_handle, std::uint32_t> index;
@@ -445,7 +446,7 @@ int run(int argc, char** argv)
     write(o.tetgen_prefix + ".ele", [&](std::ostream& out) { return M3::IO::write_tetgen_ele(out, soup); });
     write(o.tetgen_prefix + ".face", [&](std::ostream& out) { return M3::IO::write_tetgen_face(out, soup); });
   }
-  write(o.parametrization_file, [&](std::ostream& out) { return M3::IO::write_medit(out, cube); });
+  write(o.parameterization_file, [&](std::ostream& out) { return M3::IO::write_medit(out, cube); });
   write(o.correspondence_file, [&](std::ostream& out) { return M3::IO::write_surface_locations_csv(out, locations); });
   write(o.vtu_file, [&](std::ostream& out) {
     M3::IO::Vtu_data quality{"mean_ratio", 1, {}}, cube_point{"cube_point", 3, {}}, dihedral{"min_dihedral_angle", 1, {}};

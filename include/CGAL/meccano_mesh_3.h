@@ -2,10 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The meccano method: an adaptive tetrahedral mesh of a genus-zero solid and its volume
-// parametrization onto a cube, from the solid's surface triangulation and a tolerance.
+// parameterization onto a cube, from the solid's surface triangulation and a tolerance.
 
 #ifndef CGAL_MECCANO_MESH_3_H
 #define CGAL_MECCANO_MESH_3_H
+
+#include <CGAL/license/Meccano_3.h>
 
 #include <CGAL/Meccano_3/Meccano_mesh_3.h>
 #include <CGAL/Meccano_3/Meccano_result.h>
@@ -56,11 +58,11 @@ Meccano_result meccano_mesh_3_stages(const TriangleMesh& surface, C3T3& c3t3, co
     result.message = "the mesh could not be stored in the C3T3";
     return result;
   }
-  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, mnp::parametrization_map_t>::value) {
-    auto parametrization = get_parameter(np, mnp::parametrization_map);
-    using Value = typename boost::property_traits<decltype(parametrization)>::value_type;
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, mnp::parameterization_map_t>::value) {
+    auto parameterization = get_parameter(np, mnp::parameterization_map);
+    using Value = typename boost::property_traits<decltype(parameterization)>::value_type;
     for(std::size_t v = 0; v < handles.size(); ++v)
-      put(parametrization, handles[v], Value(cube_points[v].x(), cube_points[v].y(), cube_points[v].z()));
+      put(parameterization, handles[v], Value(cube_points[v].x(), cube_points[v].y(), cube_points[v].z()));
   }
   const double output_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - output_start).count();
   result.seconds_of(Meccano_stage::OUTPUT) = output_seconds;
@@ -77,14 +79,14 @@ Meccano_result meccano_mesh_3_stages(const TriangleMesh& surface, C3T3& c3t3, co
 \ingroup PkgMeccano3Ref
 
 meshes the solid bounded by `surface` with the meccano method and fills `c3t3` with the mesh; the
-vertices' points on the cube [0,1]^3 (the volume parametrization) go to the named parameter
-`parametrization_map`. The method works in seven steps:
+vertices' points on the cube [0,1]^3 (the volume parameterization) go to the named parameter
+`parameterization_map`. The method works in seven steps:
 1. place a cube (the meccano) inside the solid, with the solid's principal axes; an elongated solid
    gets a box instead, a block of cubes in the proportions of its extents along those axes (when a
    later stage fails on one meccano, or gives a poor minimum quality, other boxes are tried);
 2. split the surface into six patches with the cube's face structure (conformalized mean curvature
    flow to a sphere, central projection onto the cube, repairs and straightened borders), and map each
-   patch one-to-one onto its face with Floater's mean value parametrization: this is the bijection
+   patch one-to-one onto its face with Floater's mean value parameterization: this is the bijection
    phi between the cube's boundary and the surface. A solid whose faces mostly lie along three
    orthogonal directions (a CAD solid: half of its area within 10 degrees of them) has each meccano
    tried first along those directions with the patches labelled by its normals: they are then its
@@ -153,7 +155,7 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamDefault{the sampled inside point farthest from the surface}
   \cgalParamNEnd
   \cgalParamNBegin{meccano_size}
-    \cgalParamDescription{the edge length of the cube, or of each cube of a box meccano (recorded with the parametrization)}
+    \cgalParamDescription{the edge length of the cube, or of each cube of a box meccano (recorded with the parameterization)}
     \cgalParamType{`double`}
     \cgalParamDefault{the largest cube at the centre inside the sphere free of the surface}
   \cgalParamNEnd
@@ -166,7 +168,7 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
   \cgalParamNBegin{meccano_cubes}
     \cgalParamDescription{the meccano as a block of n0 x n1 x n2 unit cubes along its three axes (a box
       meccano); {1, 1, 1} is the cube. The patches of the surface are balanced by the box's face areas.
-      The parametrization is still given in [0,1]^3: the box scaled by 1/n_i along axis i. When given, it
+      The parameterization is still given in [0,1]^3: the box scaled by 1/n_i along axis i. When given, it
       is the only meccano tried (with both partitions for a solid whose faces lie along three directions)}
     \cgalParamType{an array of three integers in [1, 64], such as `std::array<int,3>`, 4096 cubes at most}
     \cgalParamDefault{the meccanos of `Meccano_3::meccano_candidates()`, tried in turn}
@@ -244,7 +246,7 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamType{`double`, at least 0}
     \cgalParamDefault{100 (the armadillo takes 8, CGAL's `part` 35)}
   \cgalParamNEnd
-  \cgalParamNBegin{parametrization_map}
+  \cgalParamNBegin{parameterization_map}
     \cgalParamDescription{receives, for every vertex of `c3t3`, its point of the unit cube [0,1]^3}
     \cgalParamType{a model of `WritablePropertyMap` with `C3T3::Vertex_handle` as key type and a point type
       constructible from three `double` as value type}

@@ -91,7 +91,7 @@ endforeach()
 # A refused input writes nothing, whatever outputs were asked for.
 add_test(NAME cli_refused_input_writes_nothing
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
-                 "-DARGS=${MECCANO_DATA_DIR}/knot1.off;-o;knot1.mesh;--vtu;knot1.vtu;--stats;knot1.json;--parametrization;knot1_cube.mesh"
+                 "-DARGS=${MECCANO_DATA_DIR}/knot1.off;-o;knot1.mesh;--vtu;knot1.vtu;--stats;knot1.json;--parameterization;knot1_cube.mesh"
                  -DEXPECTED_STATUS=4 "-DEXPECTED_REGEX=nonzero_genus"
                  "-DABSENT_FILES=knot1.mesh;knot1.vtu;knot1.json;knot1_cube.mesh"
                  -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/cli_refused
@@ -130,9 +130,15 @@ add_test(NAME cli_box_meccano
                  "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.004;--cubes;2,1,1"
                  -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=meccano a box of 2 x 1 x 1 cubes.*0 after optimization"
                  -P ${MECCANO_EXPECT_RUN})
+# The option's former spelling still writes the parameterization.
+add_test(NAME cli_former_parametrization_option
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
+                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.004;--parametrization;bear_cube.mesh"
+                 -DEXPECTED_STATUS=0 "-DPRESENT_FILES=bear_cube.mesh"
+                 -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}/cli_former_option -P ${MECCANO_EXPECT_RUN})
 set_tests_properties(cli_refused_input_writes_nothing cli_unreadable_input cli_usage_error cli_cubes_usage_error
                      cli_max_work cli_max_work_usage_error cli_failure_writes_its_report_and_no_mesh cli_box_meccano
-                     PROPERTIES LABELS cli)
+                     cli_former_parametrization_option PROPERTIES LABELS cli)
 
 # The fault campaign: malformed files, extreme scales, outputs that would clobber, a full disk, a
 # memory limit, unbounded repairs, signals. Each case writes its own input (hardening_case.cmake).
@@ -146,11 +152,11 @@ foreach(case obj_index_zero obj_index_past_the_last ply_index_negative ply_index
   set_tests_properties(cli_hardening_${case} PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
 
-# Meshing writes every output asked for; the mesh and its parametrization are valid meshes.
+# Meshing writes every output asked for; the mesh and its parameterization are valid meshes.
 set(MECCANO_CLI_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh)
 add_test(NAME cli_meshes_and_writes_every_output
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}
-                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.003;--hausdorff;-o;bear.mesh;--vtu;bear.vtu;--msh;bear.msh;--tetgen;bear;--correspondence;bear.csv;--stats;bear.json;--parametrization;bear_cube.mesh;--patches;bear_patches.ply;--flattened;bear_flat.off"
+                 "-DARGS=${MECCANO_DATA_DIR}/bear_bis.off;--relative-tolerance;0.003;--hausdorff;-o;bear.mesh;--vtu;bear.vtu;--msh;bear.msh;--tetgen;bear;--correspondence;bear.csv;--stats;bear.json;--parameterization;bear_cube.mesh;--patches;bear_patches.ply;--flattened;bear_flat.off"
                  -DEXPECTED_STATUS=0 "-DEXPECTED_REGEX=0 after optimization.*Hausdorff distance"
                  "-DPRESENT_FILES=bear.mesh;bear.vtu;bear.msh;bear.node;bear.ele;bear.face;bear.csv;bear.json;bear_cube.mesh;bear_patches.ply;bear_flat.off"
                  -DWORKING_DIRECTORY=${MECCANO_CLI_MESH_DIR}
@@ -190,7 +196,7 @@ else()
 endif()
 
 # The examples run (on CGAL's data set, extracted into the build tree).
-foreach(example mesh_a_file named_parameters volume_parametrization untangle_a_mesh adaptive_refinement)
+foreach(example mesh_a_file named_parameters volume_parameterization untangle_a_mesh adaptive_refinement)
   add_test(NAME example_${example} COMMAND ${example} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(example_${example} PROPERTIES ENVIRONMENT "CGAL_DATA_DIR=${CMAKE_BINARY_DIR}/data")
   set_tests_properties(example_${example} PROPERTIES LABELS example)

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // meccano_mesh_3 end to end: a valid mesh within the tolerance of the input, boundary facets carrying
-// the six patch ids, a valid parametrization with the same connectivity, a consistent C3T3; errors for
+// the six patch ids, a valid parameterization with the same connectivity, a consistent C3T3; errors for
 // bad input; named parameters and the visitor; determinism.
 
 #include "meccano_test_data.h"
@@ -38,7 +38,7 @@ std::unique_ptr<Meshed> mesh(const Mesh& surface, double relative_tolerance)
   boost::unordered_map<C3T3::Vertex_handle, Point> cube_of;
   m->result = CGAL::meccano_mesh_3(surface, m->c3t3,
                                    M3::parameters::relative_tolerance(relative_tolerance)
-                                     .parametrization_map(boost::make_assoc_property_map(cube_of)));
+                                     .parameterization_map(boost::make_assoc_property_map(cube_of)));
   if(!m->result.success()) return m;
   boost::unordered_map<C3T3::Vertex_handle, std::uint32_t> index;
   M3::c3t3_to_tetrahedron_soup(m->c3t3, m->soup, &index);
@@ -75,18 +75,18 @@ void expect_valid(const Meshed& m, const Mesh& surface, const std::string& name,
   // The boundary within the tolerance of the input, both ways.
   const double distance = M3::two_sided_Hausdorff_distance(m.soup.points, m.soup.boundary_triangles, surface, 40000);
   EXPECT_LE(distance, r.tolerance) << name;
-  // The parametrization: in the unit cube, boundary vertices on its boundary with the right face,
+  // The parameterization: in the unit cube, boundary vertices on its boundary with the right face,
   // same tetrahedra, none inverted.
   const M3::Mesh_quality pq = M3::measure_mesh_quality(m.cube.points, m.cube.tetrahedra);
-  EXPECT_EQ(pq.inverted + pq.degenerate, 0u) << name << ": the parametrization is a valid mesh of the cube";
+  EXPECT_EQ(pq.inverted + pq.degenerate, 0u) << name << ": the parameterization is a valid mesh of the cube";
   std::vector<char> on_boundary(m.cube.points.size(), 0);
   for(std::size_t t = 0; t < m.cube.boundary_triangles.size(); ++t) {
-    const int f = m.cube.boundary_patches[t];
-    const int axis = (f - 1) / 2;
-    const double side = f % 2 ? 1. : 0.;
+    const M3::Cube_face f = M3::cube_face(m.cube.boundary_patches[t]);
+    ASSERT_NE(f, M3::Cube_face::NONE) << name << ": patch " << m.cube.boundary_patches[t];
     for(auto v : m.cube.boundary_triangles[t]) {
       on_boundary[v] = 1;
-      EXPECT_EQ(CGAL::to_double(m.cube.points[v][axis]), side) << name;
+      EXPECT_EQ(CGAL::to_double(m.cube.points[v][M3::normal_axis(f)]), double(M3::face_coordinate(f)))
+        << name << ", face " << M3::face_name(f);
     }
   }
   for(std::size_t v = 0; v < m.cube.points.size(); ++v)
@@ -95,6 +95,23 @@ void expect_valid(const Meshed& m, const Mesh& surface, const std::string& name,
       if(on_boundary[v]) EXPECT_TRUE(x >= 0 && x <= 1) << name;
       else EXPECT_TRUE(x > 0 && x < 1) << name << ": inner vertices are inside the cube";
     }
+}
+
+// The cube faces as the output numbers them: 1 = +X (x = 1) to 6 = -Z (z = 0), as the stages do.
+TEST(MeccanoResult, CubeFaceIdsDecodeAsTheStagesNumberThem)
+{
+  const char* names[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+  for(int id = 1; id <= 6; ++id) {
+    const M3::Cube_face f = M3::cube_face(id);
+    EXPECT_EQ(int(f), id);
+    EXPECT_EQ(M3::normal_axis(f), M3::internal::face_axis(id));
+    EXPECT_EQ(M3::face_coordinate(f), M3::internal::face_side(id));
+    EXPECT_EQ(M3::internal::face_normal(id)[M3::normal_axis(f)], M3::face_coordinate(f) ? 1. : -1.);
+    EXPECT_STREQ(M3::face_name(f), names[id - 1]);
+  }
+  for(int id : {-1, 0, 7, 255}) EXPECT_EQ(M3::cube_face(id), M3::Cube_face::NONE) << id;
+  EXPECT_STREQ(M3::face_name(M3::Cube_face::NONE), "none");
+  EXPECT_STREQ(M3::face_name(M3::Cube_face(9)), "none");
 }
 
 TEST(MeccanoMesh3, GeneratedShapes)
@@ -180,6 +197,35 @@ TEST(MeccanoMesh3, OptionsVisitorAndDeterminism)
   // The runs after the first one start where it ends.
   EXPECT_EQ(rc.sliding.inverted_before, rc.untangling.inverted_after);
   EXPECT_EQ(rc.sliding.min_quality_before, rc.untangling.min_quality_after);
+}
+
+// The former spelling of `parameterization_map` (deprecated) fills the map the same.
+TEST(MeccanoMesh3, FormerParametrizationSpellingStillFillsTheMap)
+{
+  const Mesh sphere = accepted(icosphere(3));
+  using Map = boost::unordered_map<C3T3::Vertex_handle, K::Point_3>;
+  // The cube points in the triangulation's vertex order.
+  auto cube_points = [](const C3T3& c3t3, const Map& map) {
+    std::vector<K::Point_3> points;
+    for(auto v = c3t3.triangulation().finite_vertices_begin(); v != c3t3.triangulation().finite_vertices_end(); ++v)
+      points.push_back(map.at(v));
+    return points;
+  };
+  Map now, member, free;
+  C3T3 a, b, c;
+  const auto np = M3::parameters::relative_tolerance(0.004);
+  ASSERT_TRUE(CGAL::meccano_mesh_3(sphere, a, np.parameterization_map(boost::make_assoc_property_map(now))).success());
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  ASSERT_TRUE(CGAL::meccano_mesh_3(sphere, b, np.parametrization_map(boost::make_assoc_property_map(member))).success());
+  ASSERT_TRUE(CGAL::meccano_mesh_3(sphere, c,
+                                   M3::parameters::parametrization_map(boost::make_assoc_property_map(free))
+                                     .relative_tolerance(0.004))
+                .success());
+#pragma GCC diagnostic pop
+  ASSERT_EQ(now.size(), a.triangulation().number_of_vertices());
+  EXPECT_EQ(cube_points(b, member), cube_points(a, now));
+  EXPECT_EQ(cube_points(c, free), cube_points(a, now));
 }
 
 // A caller who has checked the surface passes the diagnosis: the same mesh, the input only copied. A

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The mesh object after meshing: refine() and coarsen() keep a valid, conforming mesh whose boundary
-// stays within the tolerance of the input surface and whose parametrization stays a valid mesh of the
+// stays within the tolerance of the input surface and whose parameterization stays a valid mesh of the
 // cube; refining then coarsening gives the same mesh back bit for bit; cell_size bounds every edge.
 
 #include "meccano_test_data.h"
@@ -25,7 +25,7 @@ using Meccano_mesh = M3::Meccano_mesh_3<K>;
 
 // Everything a mesh must be after any call: valid (exact orientation), conforming and closed, its
 // boundary within the tolerance of the input surface (measured on the input, both ways), its
-// parametrization a valid mesh of the cube with the boundary vertices on their faces.
+// parameterization a valid mesh of the cube with the boundary vertices on their faces.
 void expect_valid(const Meccano_mesh& mesh, const Mesh& surface, const std::string& what)
 {
   const M3::Tetrahedron_soup<K::Point_3> soup = mesh.tetrahedron_soup();
@@ -41,7 +41,7 @@ void expect_valid(const Meccano_mesh& mesh, const Mesh& surface, const std::stri
     << what;
   const std::vector<K::Point_3> cube = mesh.cube_points();
   const M3::Mesh_quality pq = M3::measure_mesh_quality(cube, soup.tetrahedra);
-  EXPECT_EQ(pq.inverted + pq.degenerate, 0u) << what << ": the parametrization is a valid mesh of the cube";
+  EXPECT_EQ(pq.inverted + pq.degenerate, 0u) << what << ": the parameterization is a valid mesh of the cube";
   for(std::size_t t = 0; t < soup.boundary_triangles.size(); ++t) {
     const int f = soup.boundary_patches[t];
     for(auto v : soup.boundary_triangles[t]) EXPECT_EQ(cube[v][(f - 1) / 2], f % 2 ? 1. : 0.) << what;

@@ -2,11 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The bijection phi between the boundary of the unit cube [0,1]^3 and the solid's surface: each patch
-// of a cube-compatible partition is mapped onto its cube face by Floater's mean value parametrization
+// of a cube-compatible partition is mapped onto its cube face by Floater's mean value parameterization
 // (CGAL Surface_mesh_parameterization), with its border on the square by chord length, side by side.
 
 #ifndef CGAL_MECCANO_3_CUBE_SURFACE_MAP_H
 #define CGAL_MECCANO_3_CUBE_SURFACE_MAP_H
+
+#include <CGAL/license/Meccano_3.h>
 
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Surface_partition.h>
@@ -31,6 +33,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -54,9 +57,16 @@ struct Cube_point
 /// triangles of each patch tile its face. Queries go both ways: `to_surface()` locates a cube point in
 /// its face's parameter triangulation (a walk from a hint, or an AABB tree of the flattened surface),
 /// `to_cube()` finds the closest surface point (an AABB tree) and interpolates.
+///
+/// \tparam K a CGAL kernel of double coordinates (`Exact_predicates_inexact_constructions_kernel`,
+///         `Simple_cartesian<double>`): the map computes in doubles, K gives the types of its search trees
+///         and of the parameterization.
 template <class K>
 class Cube_surface_map
 {
+  static_assert(std::is_same<typename K::FT, double>::value,
+                "Meccano_3 computes in doubles: K must be a kernel of double coordinates, such as Epick");
+
 public:
   using Point = std::array<double, 3>;
   using Index = std::uint32_t;

@@ -7,6 +7,8 @@
 #ifndef CGAL_MECCANO_3_CUBE_SURFACE_SLIDING_H
 #define CGAL_MECCANO_3_CUBE_SURFACE_SLIDING_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>
@@ -24,7 +26,7 @@ namespace Meccano_3 {
 /// The sliding constraint of `untangle_and_smooth()` for a meccano mesh: a vertex inside a cube face
 /// moves in the face's two coordinates, a vertex on a cube edge along the edge, and stays on the
 /// surface through `Cube_surface_map::to_surface()`. The cube points of the vertices are updated as
-/// they move: they remain the mesh's volume parametrization, which a move never inverts (every
+/// they move: they remain the mesh's volume parameterization, which a move never inverts (every
 /// tetrahedron around the vertex stays positively oriented in the cube). A move is also refused when
 /// a boundary triangle around the vertex would leave the surface by more than the tolerance, measured
 /// as `refine_to_surface()` measures it: at the surface vertices it covers and where its edges cross
@@ -62,7 +64,7 @@ public:
       for(std::uint32_t t = 0; t < boundary_triangles.size(); ++t)
         for(std::uint32_t v : boundary_triangles[t]) fan_[fill[v]++] = t;
     }
-    // The tetrahedra around each boundary vertex, to keep the parametrization valid.
+    // The tetrahedra around each boundary vertex, to keep the parameterization valid.
     for(const auto& t : tetrahedra)
       for(std::uint32_t v : t)
         if(face_[v]) ++star_begin_[v + 1];

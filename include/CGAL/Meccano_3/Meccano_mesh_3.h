@@ -4,10 +4,12 @@
 // A meccano mesh that keeps what the method built (the nested mesh with its refinement tree, the
 // bijection phi between the cube's boundary and the surface, the positions in the solid and on the
 // cube), so that it can be refined and coarsened after meshing: new boundary vertices land on the
-// solid's surface through phi, and the volume parametrization is kept.
+// solid's surface through phi, and the volume parameterization is kept.
 
 #ifndef CGAL_MECCANO_3_MECCANO_MESH_3_H
 #define CGAL_MECCANO_3_MECCANO_MESH_3_H
+
+#include <CGAL/license/Meccano_3.h>
 
 #include <CGAL/Meccano_3/Cube_surface_sliding.h>
 #include <CGAL/Meccano_3/Meccano_result.h>

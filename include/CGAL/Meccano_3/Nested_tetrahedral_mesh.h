@@ -10,6 +10,8 @@
 #ifndef CGAL_MECCANO_3_NESTED_TETRAHEDRAL_MESH_H
 #define CGAL_MECCANO_3_NESTED_TETRAHEDRAL_MESH_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/internal/Growing_array.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>
 

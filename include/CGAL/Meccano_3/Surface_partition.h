@@ -8,6 +8,8 @@
 #ifndef CGAL_MECCANO_3_SURFACE_PARTITION_H
 #define CGAL_MECCANO_3_SURFACE_PARTITION_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/Triangle_surface.h>
 #include <CGAL/Meccano_3/internal/conformal_flow.h>

@@ -8,6 +8,8 @@
 #ifndef CGAL_MECCANO_3_TETRAHEDRON_SOUP_H
 #define CGAL_MECCANO_3_TETRAHEDRON_SOUP_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>
 

@@ -8,6 +8,8 @@
 #ifndef CGAL_MECCANO_3_MESH_QUALITY_H
 #define CGAL_MECCANO_3_MESH_QUALITY_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/internal/Unit_box.h>

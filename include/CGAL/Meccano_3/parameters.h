@@ -10,6 +10,8 @@
 #ifndef CGAL_MECCANO_3_PARAMETERS_H
 #define CGAL_MECCANO_3_PARAMETERS_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -40,7 +42,7 @@ namespace internal_np {
   X(repair_rounds)                                                                                    \
   X(max_work)                                                                                         \
   X(cell_size)                                                                                        \
-  X(parametrization_map)                                                                              \
+  X(parameterization_map)                                                                             \
   X(surface_map_output)                                                                               \
   X(visitor)                                                                                          \
   X(stop_requested)                                                                                   \
@@ -76,6 +78,13 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   {
     return Named_parameters<V, CGAL::internal_np::vertex_point_t, CGAL_base>(v, *this);
   }
+
+  /// The former spelling of `parameterization_map()`.
+  template <class V>
+  [[deprecated("use parameterization_map()")]] auto parametrization_map(const V& v) const
+  {
+    return parameterization_map(v);
+  }
 };
 
 /// The values the options take when they are not given.
@@ -99,8 +108,8 @@ constexpr double retry_quality = 0.15;
 /// The meccanos tried after the first one stop once their optimizer's work (vertex visits) exceeds
 /// this many times the first one's.
 constexpr double retry_work = 3.;
-/// The optimizer's vertex visits in all, repairs included, per vertex of the first mesh optimized
-/// (a bound on its work: the armadillo takes 8, CGAL's part 35).
+/// The optimizer's vertex visits in all, repairs included, per vertex of the first mesh optimized: a
+/// bound on its work, well above what the corpus takes (see benchmark/Meccano_3/README.md).
 constexpr double max_work = 100.;
 /// The default memory limit of `meccano_mesh_3()`, as a fraction of the memory the process may use (the
 /// machine's physical memory, or a lower address-space or control-group limit).
@@ -133,6 +142,14 @@ template <class V>
 Named_parameters<V, CGAL::internal_np::vertex_point_t> vertex_point_map(const V& v)
 {
   return Named_parameters<V, CGAL::internal_np::vertex_point_t>(v);
+}
+
+/// The former spelling of `parameterization_map()`.
+template <class V>
+[[deprecated("use parameterization_map()")]] Named_parameters<V, internal_np::parameterization_map_t>
+parametrization_map(const V& v)
+{
+  return parameterization_map(v);
 }
 
 } // namespace parameters

@@ -8,6 +8,8 @@
 #ifndef CGAL_MECCANO_3_REFINE_TO_SURFACE_H
 #define CGAL_MECCANO_3_REFINE_TO_SURFACE_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Nested_tetrahedral_mesh.h>
@@ -42,7 +44,7 @@ enum class Surface_error
   /// boundary and the surface. The reference definition, with the crossings added.
   PARAMETRIC,
   /// Only the heights of the same points over the plane of L_F(F): the tangential part of the
-  /// parametrization's error is not counted. Refines less on smooth surfaces, but across sharp creases
+  /// parameterization's error is not counted. Refines less on smooth surfaces, but across sharp creases
   /// the boundary can then stray from the surface by more than the tolerance.
   GEOMETRIC
 };

@@ -8,6 +8,8 @@
 #ifndef CGAL_MECCANO_3_SURFACE_DIAGNOSIS_H
 #define CGAL_MECCANO_3_SURFACE_DIAGNOSIS_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/polygon_soup_topology.h>
 #include <CGAL/Meccano_3/internal/surface_file_counts.h>

@@ -7,6 +7,8 @@
 #ifndef CGAL_MECCANO_3_SURFACE_LOCATIONS_H
 #define CGAL_MECCANO_3_SURFACE_LOCATIONS_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>

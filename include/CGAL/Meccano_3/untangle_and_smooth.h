@@ -9,6 +9,8 @@
 #ifndef CGAL_MECCANO_3_UNTANGLE_AND_SMOOTH_H
 #define CGAL_MECCANO_3_UNTANGLE_AND_SMOOTH_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>
@@ -52,10 +54,9 @@ struct Untangling_options
   /// from where it was (successive over-relaxation) when its star's objective stays below the
   /// starting one: smoothing a valid mesh from a whole distortion then converges in fewer sweeps (the
   /// last full sweep relaxes what was overshot). 1: off. `meccano_mesh_3()` leaves it off with the
-  /// boundary fixed (on the armadillo 1.5 with a fourth full sweep raises the mean quality by 0.009,
-  /// but on some hard models, tripod and beam, that other path ends in tangles that the later sweeps
-  /// keep) and sets it to 1.4 in the sliding's full sweeps, where the mesh is valid: five sweeps then
-  /// reach a higher mean than six without.
+  /// boundary fixed, where the mesh is still tangled (on some hard models the path it takes ends in
+  /// tangles that the later sweeps keep), and sets it to 1.4 in the sliding's full sweeps, where the
+  /// mesh is valid (figures in benchmark/Meccano_3/README.md).
   double over_relaxation = 1.;
   double active_quality = 0.3;
   int newton_steps = 4;         ///< Newton iterations per vertex and sweep

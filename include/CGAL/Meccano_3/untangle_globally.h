@@ -10,6 +10,8 @@
 #ifndef CGAL_MECCANO_3_UNTANGLE_GLOBALLY_H
 #define CGAL_MECCANO_3_UNTANGLE_GLOBALLY_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>

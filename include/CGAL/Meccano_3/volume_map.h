@@ -8,6 +8,8 @@
 #ifndef CGAL_MECCANO_3_VOLUME_MAP_H
 #define CGAL_MECCANO_3_VOLUME_MAP_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/flat_mesh.h>

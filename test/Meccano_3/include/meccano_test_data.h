@@ -42,7 +42,7 @@ inline std::vector<std::string> genus_zero_models()
   return names;
 }
 
-// A GoogleTest name for a parametrized test on a data file: its name with '_' for other characters.
+// A GoogleTest name for a parameterized test on a data file: its name with '_' for other characters.
 inline std::string model_test_name(const std::string& file)
 {
   std::string n = file;

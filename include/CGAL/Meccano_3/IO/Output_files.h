@@ -7,6 +7,8 @@
 #ifndef CGAL_MECCANO_3_IO_OUTPUT_FILES_H
 #define CGAL_MECCANO_3_IO_OUTPUT_FILES_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>

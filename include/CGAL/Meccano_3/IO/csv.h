@@ -6,6 +6,8 @@
 #ifndef CGAL_MECCANO_3_IO_CSV_H
 #define CGAL_MECCANO_3_IO_CSV_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/internal/Text_writer.h>
 #include <CGAL/Meccano_3/surface_locations.h>
 

@@ -7,6 +7,8 @@
 #ifndef CGAL_MECCANO_3_IO_MEDIT_H
 #define CGAL_MECCANO_3_IO_MEDIT_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/internal/Text_writer.h>
 

@@ -7,6 +7,8 @@
 #ifndef CGAL_MECCANO_3_IO_PARTITION_FILES_H
 #define CGAL_MECCANO_3_IO_PARTITION_FILES_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <array>
 #include <cstdint>
 #include <iomanip>

@@ -6,6 +6,8 @@
 #ifndef CGAL_MECCANO_3_IO_VTU_H
 #define CGAL_MECCANO_3_IO_VTU_H
 
+#include <CGAL/license/Meccano_3.h>
+
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
 
 #include <array>

@@ -241,8 +241,7 @@ public:
       if(partition_and_map(surface, normals, attempt_map) && going_on() && refine(surface, attempt_map, attempt_volume) &&
          going_on()) {
         map_boundary(attempt_map, attempt_volume);
-        relocate(attempt_volume);
-        if(going_on()) optimize(attempt_map, attempt_volume);
+        if(relocate(attempt_volume) && going_on()) optimize(attempt_map, attempt_volume);
         if(attempt.inverted_after_optimization > 0 && attempt.status == Error_code::SUCCESS && going_on()) {
           attempt.status = Error_code::INVERTED_TETRAHEDRA;
           attempt.message = std::to_string(attempt.inverted_after_optimization) +
@@ -485,7 +484,9 @@ private:
     done(Meccano_stage::BOUNDARY_MAPPING);
   }
 
-  void relocate(Meccano_volume& volume)
+  // False when the harmonic system cannot be solved: the inner vertices are then left where the
+  // meccano put them, and the attempt fails with the relocation's status.
+  bool relocate(Meccano_volume& volume)
   {
     Meccano_result& r = *result_;
     r.seconds_of(Meccano_stage::RELOCATION) = timed([&] {
@@ -500,6 +501,9 @@ private:
     });
     r.inverted_after_relocation = inverted(volume);
     done(Meccano_stage::RELOCATION);
+    if(r.relocation.status == Error_code::SUCCESS) return true;
+    r.inverted_after_optimization = r.inverted_after_relocation; // what the attempt is left with
+    return fail(r.relocation.status, "relocation of the inner vertices: " + r.relocation.message);
   }
 
   // Untangling and smoothing with the boundary fixed, then sliding on the surface; tetrahedra still
@@ -579,9 +583,8 @@ private:
     return options;
   }
   // The full sweeps raise the mean quality: the boundary vertices spread over the surface a little
-  // more in each. One Newton step per visit: the neighbours move again in the next sweep anyway (on
-  // the armadillo, six sweeps of one step cost what four of four do, for a higher mean). The inner
-  // vertices follow the boundary faster over-relaxed: five sweeps so reach what six did without.
+  // more in each. One Newton step per visit: the neighbours move again in the next sweep anyway. The
+  // inner vertices follow the boundary faster over-relaxed, in fewer sweeps.
   Untangling_options full_sweep_options() const
   {
     Untangling_options full = sweep_options();

@@ -1,10 +1,10 @@
 // Copyright (c) 2026 The Meccano_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The volume parametrization: every vertex of the mesh has its point in the unit cube, and the mesh
+// The volume parameterization: every vertex of the mesh has its point in the unit cube, and the mesh
 // maps the cube onto the solid tetrahedron by tetrahedron. This example maps points of the cube into
 // the solid and back, through the barycentric coordinates of the tetrahedron that contains them.
-// usage: volume_parametrization [INPUT.off]
+// usage: volume_parameterization [INPUT.off]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Meccano_3/Tetrahedron_soup.h>
@@ -55,12 +55,12 @@ int main(int argc, char** argv)
   CGAL::Surface_mesh<Point> surface;
   if(!M3::diagnose_surface_file(input, surface).accepted()) return 1;
 
-  // The parametrization is an output property map: vertex handle -> point of the unit cube.
+  // The parameterization is an output property map: vertex handle -> point of the unit cube.
   using C3T3 = M3::Default_mesh_complex_3<K>::type;
   C3T3 c3t3;
   boost::unordered_map<C3T3::Vertex_handle, Point> cube_point;
   const auto result = CGAL::meccano_mesh_3(
-    surface, c3t3, M3::parameters::relative_tolerance(0.003).parametrization_map(boost::make_assoc_property_map(cube_point)));
+    surface, c3t3, M3::parameters::relative_tolerance(0.003).parameterization_map(boost::make_assoc_property_map(cube_point)));
   if(!result.success()) {
     std::cerr << result.message << "\n";
     return 1;
