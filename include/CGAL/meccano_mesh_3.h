@@ -110,8 +110,8 @@ other than `Meccano_3::Error_code::SUCCESS` with a message and leaves `c3t3` emp
 never aborts, and never returns a mesh with an inverted tetrahedron as a success.
 
 \tparam TriangleMesh a model of `FaceListGraph`
-\tparam C3T3 a `Mesh_complex_3_in_triangulation_3` whose surface patch index is constructible from `int`,
-        such as `Meccano_3::Default_mesh_complex_3<K>::type`
+\tparam C3T3 a `Mesh_complex_3_in_triangulation_3` of `Exact_predicates_inexact_constructions_kernel`'s
+        points, its surface patch index made from `int`: `Meccano_3::Default_mesh_complex_3<Epick>::type`
 
 \param surface the boundary of the solid
 \param c3t3 the output mesh

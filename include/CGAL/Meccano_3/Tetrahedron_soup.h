@@ -49,8 +49,8 @@ struct Tetrahedron_soup
 /// \ingroup PkgMeccano3Mesh
 /// The C3T3 type the package fills by default: the one `CGAL::make_mesh_3()` produces for a
 /// `Polyhedral_mesh_domain_3` of a `Surface_mesh` with integer patch ids, so that the surface patch
-/// index of a boundary facet is its cube face id. Any C3T3 whose surface patch index is
-/// constructible from an `int` can be filled.
+/// index of a boundary facet is its cube face id. Any C3T3 can be filled whose surface patch index is
+/// made from an `int` and whose points from the soup's (Epick's, for `meccano_mesh_3()`: K = Epick).
 template <class K>
 struct Default_mesh_complex_3
 {
