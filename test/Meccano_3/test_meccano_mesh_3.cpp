@@ -101,11 +101,13 @@ void expect_valid(const Meshed& m, const Mesh& surface, const std::string& name,
 TEST(MeccanoResult, CubeFaceIdsDecodeAsTheStagesNumberThem)
 {
   const char* names[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+  const int axes[] = {0, 0, 1, 1, 2, 2}, coordinates[] = {1, 0, 1, 0, 1, 0};
   for(int id = 1; id <= 6; ++id) {
     const M3::Cube_face f = M3::cube_face(id);
     EXPECT_EQ(int(f), id);
-    EXPECT_EQ(M3::normal_axis(f), M3::internal::face_axis(id));
-    EXPECT_EQ(M3::face_coordinate(f), M3::internal::face_side(id));
+    EXPECT_EQ(M3::normal_axis(f), axes[id - 1]);
+    EXPECT_EQ(M3::face_coordinate(f), coordinates[id - 1]);
+    EXPECT_EQ(M3::internal::face_id(axes[id - 1], coordinates[id - 1]), id);
     EXPECT_EQ(M3::internal::face_normal(id)[M3::normal_axis(f)], M3::face_coordinate(f) ? 1. : -1.);
     EXPECT_STREQ(M3::face_name(f), names[id - 1]);
   }

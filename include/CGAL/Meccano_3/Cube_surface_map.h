@@ -58,8 +58,8 @@ struct Cube_point
 /// its face's parameter triangulation (a walk from a hint, or an AABB tree of the flattened surface),
 /// `to_cube()` finds the closest surface point (an AABB tree) and interpolates.
 ///
-/// \tparam K a CGAL kernel of double coordinates (`Exact_predicates_inexact_constructions_kernel`,
-///         `Simple_cartesian<double>`): the map computes in doubles, K gives the types of its search trees
+/// \tparam K a CGAL kernel of double coordinates, `Exact_predicates_inexact_constructions_kernel` (the one
+///         the package uses and tests): the map computes in doubles, K gives the types of its search trees
 ///         and of the parameterization.
 template <class K>
 class Cube_surface_map

@@ -1,13 +1,14 @@
 // Copyright (c) 2026 The Meccano_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Faces, corners and edges of the unit cube [0,1]^3 with the package's numbering:
-// face ids 1 = +X (x = 1), 2 = -X, 3 = +Y, 4 = -Y, 5 = +Z, 6 = -Z; corner c has coordinates
+// Faces, corners and edges of the unit cube [0,1]^3 with the package's numbering: the face ids of
+// `Cube_face` (1 = +X, x = 1, to 6 = -Z, z = 0) as plain ints; corner c has coordinates
 // (c & 1, (c >> 1) & 1, (c >> 2) & 1).
 
 #ifndef CGAL_MECCANO_3_INTERNAL_CUBE_TOPOLOGY_H
 #define CGAL_MECCANO_3_INTERNAL_CUBE_TOPOLOGY_H
 
+#include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <array>
@@ -16,8 +17,8 @@ namespace CGAL {
 namespace Meccano_3 {
 namespace internal {
 
-inline int face_axis(int face) { return (face - 1) / 2; }
-inline int face_side(int face) { return face % 2; } // 1 for the face at coordinate 1
+inline int face_axis(int face) { return normal_axis(Cube_face(face)); }
+inline int face_side(int face) { return face_coordinate(Cube_face(face)); } // 1 for the face at coordinate 1
 inline int face_id(int axis, int side) { return 2 * axis + (side ? 1 : 2); }
 inline bool faces_adjacent(int f, int g) { return face_axis(f) != face_axis(g); }
 // The two axes of the plane of `face` (k = 0, 1), in the order that makes its coordinates right-handed
