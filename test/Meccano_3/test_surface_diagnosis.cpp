@@ -341,6 +341,14 @@ TEST(SurfaceDiagnosis, LengthsBeyondTheFileRefusedBeforeReading)
   const Surface_diagnosis glued = diagnose_bytes(
     "glued.off", "OFF\x8a" "4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3000000000 0 1 3\n3 0 3 2\n3 1 2 3\n");
   EXPECT_NE(glued.message.find("is malformed: face 1 announces 3000000000 vertices"), std::string::npos) << glued.message;
+  // The counts as the reader's `>> int` takes them: a word may hold two (the fuzzer's).
+  const Surface_diagnosis glued_counts = diagnose_bytes(
+    "glued_counts.off", "OFF\n1000000000+4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(glued_counts.status, Error_code::UNREADABLE_INPUT);
+  EXPECT_NE(glued_counts.message.find("its header announces 1000000000 points, 4 faces, more than its"), std::string::npos)
+    << glued_counts.message;
+  EXPECT_EQ(diagnose_bytes("split_counts.off", "OFF\n4+4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n").status,
+            Error_code::SUCCESS);
   const Surface_diagnosis counts = diagnose_bytes("counts.off", binary_off(false, 3, 100000000));
   EXPECT_NE(counts.message.find("its header announces 100000000 points, 4 faces, more than its"), std::string::npos) << counts.message;
   for(const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"})

@@ -70,6 +70,22 @@ inline bool read_integer(std::istream& in, int size, bool big_endian, bool is_si
   return true;
 }
 
+// The 32-bit integer at `at` in `word`, as a stream's `>> int` reads it: a sign, digits, the rest
+// left for the next read; false where the stream fails (no digit, out of range).
+inline bool read_int(const std::string& word, std::size_t& at, double& value)
+{
+  const bool plus = word[at] == '+';
+  const char* p = word.data() + at + plus;
+  const char* const end = word.data() + word.size();
+  if(p == end || !((*p >= '0' && *p <= '9') || (*p == '-' && !plus))) return false;
+  int n = 0;
+  const std::from_chars_result read = std::from_chars(p, end, n);
+  if(read.ec != std::errc()) return false;
+  at = std::size_t(read.ptr - word.data());
+  value = n;
+  return true;
+}
+
 // Whether [b, e) is a number that an istream reads whole, as from_chars does: [+-]digits[.digits]
 // [(e|E)[+-]digits], with a digit before or after the point.
 inline bool is_plain_number(const char* b, const char* e)
@@ -197,15 +213,18 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
     }
     return true;
   }
-  // Text: the counts, each element taking at least a digit and a separator per number.
+  // Text: the counts, read as the reader's `in >> int` reads them (a word may hold two: "1000+4 0"
+  // is 1000 points and 4 faces), each element taking at least a digit and a separator per number.
   std::vector<double> counts;
-  do {
-    char* end = nullptr;
-    const double n = std::strtod(token.c_str(), &end);
-    if(*end != '\0' || !(n >= 0)) return true; // not counts: the reader says what is wrong
+  for(std::size_t at = 0; counts.size() < 2;) {
+    if(at == token.size()) {
+      if(!next(token)) return true;
+      at = 0;
+    }
+    double n = 0;
+    if(!read_int(token, at, n) || n < 0) return true; // not counts: the reader says what is wrong
     counts.push_back(n);
-  } while(counts.size() < 2 && next(token));
-  if(counts.size() < 2) return true;
+  }
   if(!elements_fit({{"points", counts[0]}, {"faces", counts[1]}}, {3, 4}, 2., bytes, why)) return false;
   // Each face's own count too: after the rest of the counts' line and a line per point, a face's
   // count cannot exceed half the bytes left.
