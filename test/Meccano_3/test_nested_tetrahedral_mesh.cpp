@@ -1,7 +1,8 @@
 // Copyright (c) 2026 The Meccano_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Kossaczky bisection of the Kuhn cube: conformity, volume, similarity classes, nestedness, coarsening.
+// Kossaczky bisection of the Kuhn cube: conformity, volume, similarity classes, nestedness, coarsening;
+// polycubes: their checks, their boundary rectangles and their Kuhn meshes.
 
 #include "nested_mesh_checks.h"
 
@@ -13,6 +14,8 @@
 #include <map>
 #include <random>
 #include <set>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -287,6 +290,139 @@ TEST(NestedMesh, BlockOfCubesStaysConformingInThreeClasses)
   unit.refine_marked();
   expect_conforming(unit, /* exact_volume = */ false);
   EXPECT_THROW(Mesh({1., 1., 1.}, {0, 1, 1}), std::length_error);
+}
+
+using CGAL::Meccano_3::Cube_face;
+using CGAL::Meccano_3::Polycube;
+
+// A layer of `rows` (strings of '#' and '.', x along a string, y from row to row) at z = 0.
+Polycube layer(const std::vector<std::string>& rows, int height = 1)
+{
+  std::vector<Polycube::Cell> cells;
+  for(int k = 0; k < height; ++k)
+    for(int j = 0; j < int(rows.size()); ++j)
+      for(int i = 0; i < int(rows[j].size()); ++i)
+        if(rows[j][i] == '#') cells.push_back({i, j, k});
+  return Polycube(cells);
+}
+
+// Valid polycubes of genus 0, 1 and 2, with their exact counts (V - E + F of the boundary).
+TEST(Polycube, GenusOfValidPolycubes)
+{
+  const auto block = Polycube::block({3, 2, 1}).check();
+  EXPECT_TRUE(block.is_valid());
+  EXPECT_EQ(block.boundary_squares, 22u);
+  EXPECT_EQ(block.euler_characteristic, 2);
+  EXPECT_EQ(block.genus, 0);
+  const auto u = layer({"###", "#.#", "#.#"}).check();
+  EXPECT_TRUE(u.is_valid());
+  EXPECT_EQ(u.genus, 0);
+  const auto ring = layer({"###", "#.#", "###"}).check();
+  EXPECT_TRUE(ring.is_valid());
+  EXPECT_EQ(ring.boundary_squares, 32u);
+  EXPECT_EQ(ring.genus, 1);
+  const auto two_holes = layer({"#####", "#.#.#", "#####"}, 2).check();
+  EXPECT_TRUE(two_holes.is_valid());
+  EXPECT_EQ(two_holes.genus, 2);
+  const auto three_holes = layer({"#######", "#.#.#.#", "#######"}).check();
+  EXPECT_EQ(three_holes.genus, 3);
+}
+
+// What a meccano cannot be: cells meeting at an edge or a vertex alone, several pieces, a cavity.
+TEST(Polycube, InvalidPolycubesAreFound)
+{
+  // Two cells along an edge, joined over a bridge above: one piece, one non-manifold edge.
+  const auto edge = Polycube({{0, 0, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}}).check();
+  EXPECT_EQ(edge.components, 1u);
+  EXPECT_EQ(edge.nonmanifold_edges, 1u);
+  EXPECT_EQ(edge.nonmanifold_vertices, 2u); // the ends of the edge
+  EXPECT_FALSE(edge.is_valid());
+  EXPECT_EQ(edge.genus, -1);
+  const auto vertex = Polycube({{0, 0, 0}, {1, 1, 1}}).check();
+  EXPECT_EQ(vertex.components, 2u);
+  EXPECT_EQ(vertex.nonmanifold_edges, 0u);
+  EXPECT_EQ(vertex.nonmanifold_vertices, 1u);
+  EXPECT_FALSE(vertex.is_valid());
+  // Two blocks whose corners touch, joined by a path of cells: one piece, one non-manifold vertex.
+  const Polycube pinched_cells({{0, 0, 0}, {0, -1, 0}, {0, -2, 0}, {1, -2, 0}, {2, -2, 0}, {3, -2, 0}, {3, -2, 1},
+                                {3, -1, 1}, {3, 0, 1}, {3, 1, 1}, {2, 1, 1}, {1, 1, 1}});
+  const auto pinched = pinched_cells.check();
+  EXPECT_EQ(pinched.components, 1u);
+  EXPECT_EQ(pinched.nonmanifold_edges, 0u);
+  EXPECT_EQ(pinched.nonmanifold_vertices, 1u);
+  EXPECT_FALSE(pinched.is_valid());
+  std::vector<Polycube::Cell> hollow;
+  const Polycube block = Polycube::block({3, 3, 3});
+  for(const auto& c : block.cells())
+    if(c != Polycube::Cell{1, 1, 1}) hollow.push_back(c);
+  const auto cavity = Polycube(hollow).check();
+  EXPECT_EQ(cavity.boundary_components, 2u);
+  EXPECT_FALSE(cavity.is_valid());
+  EXPECT_FALSE(Polycube({}).check().is_valid());
+}
+
+// The boundary rectangles cover every boundary square once, each square of its plane and side.
+TEST(Polycube, RectanglesCoverTheBoundaryOnce)
+{
+  for(const Polycube& p : {Polycube::block({3, 2, 1}), layer({"###", "#.#", "###"}), layer({"###", "#.#", "#.#"}, 2),
+                           layer({"#######", "#.#.#.#", "#######"})}) {
+    std::map<std::array<int, 5>, int> cover; // (face, plane, u, v) -> rectangles over it
+    for(const Polycube::Rectangle& r : p.rectangles()) {
+      ASSERT_LT(r.low[0], r.high[0]);
+      ASSERT_LT(r.low[1], r.high[1]);
+      for(int u = r.low[0]; u < r.high[0]; ++u)
+        for(int v = r.low[1]; v < r.high[1]; ++v) ++cover[{int(r.face), r.coordinate, u, v, 0}];
+    }
+    std::size_t covered = 0;
+    for(const Polycube::Square& s : p.boundary()) {
+      const int a = CGAL::Meccano_3::normal_axis(s.face);
+      const auto [u, v] = Polycube::in_plane_axes(a);
+      EXPECT_EQ((cover[{int(s.face), s.cell[a] + CGAL::Meccano_3::face_coordinate(s.face), s.cell[u], s.cell[v], 0}]), 1);
+      ++covered;
+    }
+    EXPECT_EQ(cover.size(), covered) << "rectangles over squares that are not on the boundary";
+  }
+  // The block's faces are its six rectangles; the ring's top is cut into four (its first row, then
+  // two columns from the second row, then what is left of the last).
+  EXPECT_EQ(Polycube::block({3, 2, 1}).rectangles().size(), 6u);
+  const auto ring = layer({"###", "#.#", "###"}).rectangles();
+  EXPECT_EQ(std::count_if(ring.begin(), ring.end(), [](const Polycube::Rectangle& r) { return r.face == Cube_face::POSITIVE_Z; }), 4);
+}
+
+// The Kuhn mesh of a polycube: six tetrahedra per cell, conforming across the cells, every boundary
+// face with the id of its outward side; local refinement keeps it so, in the cube's three classes.
+TEST(NestedMesh, PolycubeMeshesConformInThreeClasses)
+{
+  unsigned seed = 11;
+  for(const Polycube& p : {layer({"###", "#.#", "#.#"}), layer({"###", "#.#", "###"}), layer({"#####", "#.#.#", "#####"}, 2)}) {
+    ASSERT_TRUE(p.check().is_valid());
+    Mesh m(p);
+    EXPECT_EQ(m.number_of_leaves(), 6 * p.cells().size());
+    std::size_t boundary_faces = 0;
+    m.for_each_leaf([&](Index e) {
+      for(int f = 0; f < 4; ++f) boundary_faces += m.boundary_face_id(e, f) != 0;
+    });
+    EXPECT_EQ(boundary_faces, 2 * p.boundary().size());
+    expect_conforming(m, true, &p);
+    m.refine_uniformly(3);
+    expect_conforming(m, true, &p);
+    std::mt19937 random(seed++);
+    for(int round = 0; round < 20; ++round) {
+      std::vector<Index> leaves;
+      m.for_each_leaf([&](Index e) { leaves.push_back(e); });
+      for(int k = 0; k < 6; ++k) m.set_mark(leaves[random() % leaves.size()], 1 + int(random() % 3));
+      m.refine_marked();
+    }
+    expect_conforming(m, true, &p);
+    const std::set<double> classes = qualities(m);
+    EXPECT_LE(classes.size(), 3u);
+    for(double q : classes) EXPECT_TRUE(q == 0.755952630 || q == 0.761952505 || q == 0.8) << q;
+  }
+  // A block as a polycube is the box meccano of unit cells, vertex for vertex.
+  Mesh box({3., 2., 1.}, {3, 2, 1}), block(Polycube::block({3, 2, 1}));
+  ASSERT_EQ(box.number_of_vertices(), block.number_of_vertices());
+  for(Index v = 0; v < box.vertex_index_end(); ++v) EXPECT_EQ(box.point(v), block.point(v));
+  for(Index e = 0; e < box.element_index_end(); ++e) EXPECT_EQ(box.element(e).vertices, block.element(e).vertices);
 }
 
 // The element array grows by realloc (internal::Growing_array): copies and moves must be deep and whole.

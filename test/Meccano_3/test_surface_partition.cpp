@@ -2,9 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The surface half of the meccano: placement, the partition into six patches compatible with the
-// cube, and the face maps, with every check, on CGAL's closed genus-zero models and generated shapes.
+// cube, and the face maps, with every check, on CGAL's closed genus-zero models and generated shapes;
+// the polycube of a solid of any genus.
 
 #include "meccano_test_data.h"
+#include "nested_mesh_checks.h"
 #include "stress_shapes.h"
 
 #include <CGAL/Meccano_3/Cube_surface_map.h>
@@ -12,6 +14,7 @@
 #include <CGAL/Meccano_3/Surface_partition.h>
 #include <CGAL/Meccano_3/parameters.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
+#include <CGAL/Meccano_3/voxel_polycube.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 
 #include <gtest/gtest.h>
@@ -378,6 +381,45 @@ TEST(SurfacePartition, ChecksRefuseIncompatibleLabels)
   std::vector<std::uint8_t> merged = label;
   for(auto& l : merged) l = l == 3 ? 1 : l;
   EXPECT_FALSE(M3::internal::check_partition(s, merged).compatible);
+}
+
+// The polycube of generated solids of genus 0 to 3: valid, of the solid's genus, its cells those
+// inside less those cut off plus those added, and its Kuhn mesh conforming.
+TEST(VoxelPolycube, GeneratedSolidsOfAnyGenus)
+{
+  const double pi = 3.14159265358979323846;
+  auto moved = [](Soup s, double dx) {
+    for(Point& p : s.points) p = Point(p.x() + dx, p.y(), p.z());
+    return s;
+  };
+  const Soup ring = torus(1.5, 0.5, 64, 24);
+  const std::vector<std::pair<std::string, std::pair<Mesh, int>>> solids{
+    {"sphere", {surface_of(icosphere(3)), 0}},
+    {"U-bent bar", {surface_of(bent_bar(2., 1., pi, 0.4)), 0}},
+    {"torus", {surface_of(torus(2., 0.5, 64, 24)), 1}},
+    {"trefoil knot tube", {surface_of(closed_tube(trefoil, 0.3, 240, 16)), 1}},
+    {"two tori", {united(surface_of(moved(ring, -1.7)), surface_of(moved(ring, 1.7))), 2}},
+    {"three tori", {united(united(surface_of(moved(ring, -3.4)), surface_of(ring)), surface_of(moved(ring, 3.4))), 3}}};
+  for(const auto& [name, solid] : solids) {
+    const auto& [surface, genus] = solid;
+    M3::Voxel_polycube_report report;
+    const M3::Polycube polycube = M3::voxel_polycube(surface, report);
+    EXPECT_EQ(report.status, M3::Error_code::SUCCESS) << name << ": " << report.message;
+    EXPECT_EQ(report.surface_genus, genus) << name;
+    EXPECT_TRUE(report.check.is_valid()) << name;
+    EXPECT_EQ(report.check.genus, genus) << name;
+    EXPECT_EQ(polycube.cells().size(), report.inside_cells - report.removed_cells + report.added_cells) << name;
+    EXPECT_EQ(report.check.cells, polycube.cells().size()) << name;
+    Nested_mesh mesh(polycube);
+    expect_conforming(mesh, true, &polycube);
+  }
+  // A handle thinner than the cells of the largest resolution allowed: a clear failure.
+  M3::Voxel_polycube_report thin;
+  M3::voxel_polycube(surface_of(torus(2., 0.04, 96, 8)), thin, 4, 16);
+  EXPECT_EQ(thin.status, M3::Error_code::PLACEMENT_FAILED);
+  EXPECT_EQ(thin.resolutions_tried, 3);
+  EXPECT_NE(thin.message.find("no polycube of the surface's genus 1 up to 16 cells along the longest side"), std::string::npos)
+    << thin.message;
 }
 
 } // namespace

@@ -35,7 +35,7 @@ enum class Error_code
   SELF_INTERSECTING,   ///< pairs of faces that intersect
   // The input was accepted but a stage failed.
   INVALID_PARAMETER,        ///< an option is out of its range
-  PLACEMENT_FAILED,         ///< no cube centre strictly inside the solid
+  PLACEMENT_FAILED,         ///< no cube centre strictly inside the solid, or no polycube of its genus
   PARTITION_FAILED,         ///< no partition into six patches compatible with the cube
   FACE_MAP_FAILED,          ///< a patch could not be mapped one-to-one onto its cube face
   REFINEMENT_LIMIT_REACHED, ///< the tolerance could not be met within the refinement limits
@@ -196,6 +196,43 @@ struct Meccano_placement
 
   /// The area of the meccano's face of axis `axis` in cells (1 for each face of the cube).
   double face_cells(int axis) const { return double(cubes[(axis + 1) % 3]) * cubes[(axis + 2) % 3]; }
+};
+
+/// \ingroup PkgMeccano3Reports
+/// Whether a polycube can be a meccano (`Polycube::check()`), and its genus.
+struct Polycube_check
+{
+  std::size_t cells = 0, boundary_squares = 0;
+  std::size_t components = 0;           ///< of the cells, connected through shared faces
+  std::size_t boundary_components = 0;  ///< of the boundary squares, connected through shared edges
+  std::size_t nonmanifold_edges = 0;    ///< grid edges where two cells meet along the edge alone
+  std::size_t nonmanifold_vertices = 0; ///< grid points where the boundary is not one disk
+  long euler_characteristic = 0;        ///< of the boundary: vertices - edges + squares
+  int genus = -1;                       ///< of the boundary when valid, -1 otherwise
+
+  /// Cells, all face-connected, whose boundary is one closed 2-manifold surface.
+  bool is_valid() const
+  {
+    return cells > 0 && components == 1 && boundary_components == 1 && nonmanifold_edges == 0 && nonmanifold_vertices == 0;
+  }
+};
+
+/// \ingroup PkgMeccano3Reports
+/// Figures of `voxel_polycube()`.
+struct Voxel_polycube_report
+{
+  Error_code status = Error_code::SUCCESS;
+  std::string message;
+  int surface_genus = 0;
+  int resolution = 0;                  ///< cells along the longest side of the solid's bounding box
+  int resolutions_tried = 0;
+  double cell_size = 0;
+  std::array<double, 3> origin{};      ///< where grid point (0, 0, 0) lies in the solid's coordinates
+  std::size_t inside_cells = 0;        ///< cells whose centre is inside the solid
+  std::size_t removed_cells = 0;       ///< inside cells not in the largest piece
+  std::size_t added_cells = 0;         ///< to fill cavities and to mend non-manifold edges and vertices
+  Polycube_check check;
+  double seconds = 0;
 };
 
 /// \ingroup PkgMeccano3Reports

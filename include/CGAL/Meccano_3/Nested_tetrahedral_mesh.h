@@ -12,14 +12,17 @@
 
 #include <CGAL/license/Meccano_3.h>
 
+#include <CGAL/Meccano_3/Polycube.h>
 #include <CGAL/Meccano_3/internal/Growing_array.h>
 #include <CGAL/Meccano_3/internal/tetrahedron.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -71,29 +74,24 @@ public:
     if(cubes[0] < 1 || cubes[1] < 1 || cubes[2] < 1 ||
        double(cubes[0]) * cubes[1] * cubes[2] > double(none) / 64)
       throw std::length_error("Nested_tetrahedral_mesh: the number of cubes is out of range");
-    const Index n0 = cubes[0] + 1, n1 = cubes[1] + 1;
-    auto grid = [&](Index i, Index j, Index k) { return i + n0 * (j + n1 * k); };
-    for(Index k = 0; k <= cubes[2]; ++k)
-      for(Index j = 0; j <= cubes[1]; ++j)
-        for(Index i = 0; i <= cubes[0]; ++i)
-          points_.push_back({extent[0] * i / cubes[0], extent[1] * j / cubes[1], extent[2] * k / cubes[2]});
-    live_vertices_ = points_.size();
-    // For each permutation (i, j, k) of the axes: (0, e_i + e_j + e_k, e_i + e_j, e_i) from the cell's corner.
-    static const int permutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-    for(Index k = 0; k < cubes[2]; ++k)
-      for(Index j = 0; j < cubes[1]; ++j)
-        for(Index i = 0; i < cubes[0]; ++i)
-          for(const auto& p : permutations) {
-            auto corner = [&](int bits) { return grid(i + (bits & 1), j + (bits >> 1 & 1), k + (bits >> 2 & 1)); };
-            Element e{};
-            e.vertices = {corner(0), corner(7), corner((1 << p[0]) | (1 << p[1])), corner(1 << p[0])};
-            e.neighbors = {none, none, none, none};
-            e.parent = e.first_child = none;
-            e.flags = orientation(e.vertices) < 0 ? negative_flag : 0;
-            elements_.push_back(e);
-          }
-    leaves_ = roots_ = static_cast<Index>(elements_.size());
-    connect_roots();
+    build(Polycube::block({int(cubes[0]), int(cubes[1]), int(cubes[2])}), [&](const Polycube::Cell& g) {
+      return Point{extent[0] * g[0] / cubes[0], extent[1] * g[1] / cubes[1], extent[2] * g[2] / cubes[2]};
+    });
+  }
+
+  /// The polycube `p` in its grid's coordinates, each cell in the six Kuhn tetrahedra of a box
+  /// meccano's cell: they match across shared faces whatever the cells, so the mesh conforms and
+  /// keeps the three similarity classes. The vertices are the cells' corners in the order of z, y,
+  /// x; the elements are listed cell by cell in the order of `p.cells()`, six per cell. `extent()` is
+  /// the highest corner of the cells. \pre `p.check().is_valid()`
+  explicit Nested_tetrahedral_mesh(const Polycube& p)
+  {
+    if(p.cells().empty() || double(p.cells().size()) > double(none) / 64)
+      throw std::length_error("Nested_tetrahedral_mesh: the number of cubes is out of range");
+    extent_ = {-INFINITY, -INFINITY, -INFINITY};
+    for(const Polycube::Cell& c : p.cells())
+      for(int a = 0; a < 3; ++a) extent_[a] = std::max(extent_[a], c[a] + 1.);
+    build(p, [](const Polycube::Cell& g) { return Point{double(g[0]), double(g[1]), double(g[2])}; });
   }
 
   /// \name Access
@@ -131,22 +129,20 @@ public:
   }
 
   /// The cube face id (1 = +X, 2 = -X, 3 = +Y, 4 = -Y, 5 = +Z, 6 = -Z) of face `f` (opposite local
-  /// vertex f) of leaf `e` when that face is on the boundary of the box, 0 otherwise.
-  int boundary_face_id(Index e, int f) const
-  {
-    return elements_[e].neighbors[f] != none ? 0 : boundary_face_id_of_element(e, f);
-  }
+  /// vertex f) of leaf `e` when that face is on the boundary of the box, 0 otherwise; on a polycube's
+  /// boundary, the id of the direction of its outward normal.
+  int boundary_face_id(Index e, int f) const { return boundary_face_id_of_element(e, f); }
 
-  /// The cube face id on which face `f` of element `e` (a leaf or not) lies, 0 if none.
+  /// The cube face id on which face `f` of element `e` (a leaf or not) lies, 0 if none. A face is on
+  /// the boundary when it has no neighbour (an element keeps the neighbours it had when bisected);
+  /// it lies in a plane normal to an axis, and the element's fourth vertex tells the side.
   int boundary_face_id_of_element(Index e, int f) const
   {
+    if(elements_[e].neighbors[f] != none) return 0;
     const auto& v = elements_[e].vertices;
-    const Index a = v[(f + 1) % 4], b = v[(f + 2) % 4], c = v[(f + 3) % 4];
+    const Point &a = points_[v[(f + 1) % 4]], &b = points_[v[(f + 2) % 4]], &c = points_[v[(f + 3) % 4]];
     for(int axis = 0; axis < 3; ++axis)
-      for(int side = 0; side < 2; ++side) {
-        const double x = side ? extent_[axis] : 0.;
-        if(points_[a][axis] == x && points_[b][axis] == x && points_[c][axis] == x) return 2 * axis + 2 - side;
-      }
+      if(a[axis] == b[axis] && a[axis] == c[axis]) return 2 * axis + (points_[v[f]][axis] < a[axis] ? 1 : 2);
     return 0;
   }
 
@@ -403,6 +399,42 @@ private:
   double orientation(const std::array<Index, 4>& v) const
   {
     return internal::orientation_determinant(points_[v[0]], points_[v[1]], points_[v[2]], points_[v[3]]);
+  }
+
+  // The cells of `p` in six Kuhn tetrahedra each; `point(g)` places grid point g. The cells' corners
+  // are numbered in the order of z, y, x (for a block, every grid point in that order).
+  template <class Place>
+  void build(const Polycube& p, Place point)
+  {
+    auto corner_of = [](const Polycube::Cell& c, int bits) {
+      return Polycube::Cell{c[0] + (bits & 1), c[1] + (bits >> 1 & 1), c[2] + (bits >> 2 & 1)};
+    };
+    auto by_z_y_x = [](const Polycube::Cell& a, const Polycube::Cell& b) {
+      return std::tie(a[2], a[1], a[0]) < std::tie(b[2], b[1], b[0]);
+    };
+    std::vector<Polycube::Cell> corners;
+    for(const Polycube::Cell& c : p.cells())
+      for(int bits = 0; bits < 8; ++bits) corners.push_back(corner_of(c, bits));
+    std::sort(corners.begin(), corners.end(), by_z_y_x);
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    for(const Polycube::Cell& g : corners) points_.push_back(point(g));
+    live_vertices_ = points_.size();
+    // For each permutation (i, j, k) of the axes: (0, e_i + e_j + e_k, e_i + e_j, e_i) from the cell's corner.
+    static const int permutations[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for(const Polycube::Cell& c : p.cells())
+      for(const auto& q : permutations) {
+        auto corner = [&](int bits) {
+          return Index(std::lower_bound(corners.begin(), corners.end(), corner_of(c, bits), by_z_y_x) - corners.begin());
+        };
+        Element e{};
+        e.vertices = {corner(0), corner(7), corner((1 << q[0]) | (1 << q[1])), corner(1 << q[0])};
+        e.neighbors = {none, none, none, none};
+        e.parent = e.first_child = none;
+        e.flags = orientation(e.vertices) < 0 ? negative_flag : 0;
+        elements_.push_back(e);
+      }
+    leaves_ = roots_ = static_cast<Index>(elements_.size());
+    connect_roots();
   }
 
   // Face adjacency of the roots, by matching their sorted vertex triples.

@@ -264,6 +264,58 @@ inline Soup bent_bar(double arm, double bend, double turn, double r, std::size_t
   return tube(centre, tangent, r, r, rings, around, around / 4);
 }
 
+// A closed tube of radius r around the closed curve `centre(t)`, t in [0, 1), `rings` sections of
+// `around` points: a solid torus, knotted as the curve is. The sections' frames are transported along
+// the curve and the twist left at the end spread over them, so the tube closes without a seam.
+inline Soup closed_tube(const std::function<std::array<double, 3>(double)>& centre, double r, std::size_t rings,
+                        std::size_t around)
+{
+  using V = std::array<double, 3>;
+  auto sub = [](const V& a, const V& b) { return V{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+  auto dot = [](const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto cross = [](const V& a, const V& b) { return V{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; };
+  auto unit = [&](const V& a) { const double l = std::sqrt(dot(a, a)); return V{a[0] / l, a[1] / l, a[2] / l}; };
+  auto along = [&](const V& n, const V& t) { // n without its part along t, unit
+    const double c = dot(n, t);
+    return unit(V{n[0] - c * t[0], n[1] - c * t[1], n[2] - c * t[2]});
+  };
+  std::vector<V> c(rings), t(rings), n(rings);
+  for(std::size_t i = 0; i < rings; ++i) c[i] = centre(double(i) / double(rings));
+  for(std::size_t i = 0; i < rings; ++i) t[i] = unit(sub(c[(i + 1) % rings], c[(i + rings - 1) % rings]));
+  n[0] = along(std::abs(t[0][0]) < 0.9 ? V{1., 0., 0.} : V{0., 1., 0.}, t[0]);
+  for(std::size_t i = 1; i < rings; ++i) n[i] = along(n[i - 1], t[i]);
+  const V back = along(n[rings - 1], t[0]);
+  const double twist = std::atan2(dot(cross(n[0], back), t[0]), dot(n[0], back));
+  Soup s;
+  const double pi = 3.14159265358979323846;
+  for(std::size_t i = 0; i < rings; ++i) {
+    const double turn = -twist * double(i) / double(rings), ct = std::cos(turn), st = std::sin(turn);
+    const V b0 = cross(t[i], n[i]);
+    const V ni{ct * n[i][0] + st * b0[0], ct * n[i][1] + st * b0[1], ct * n[i][2] + st * b0[2]};
+    const V bi = cross(t[i], ni);
+    for(std::size_t j = 0; j < around; ++j) {
+      const double w = 2 * pi * double(j) / double(around), u = r * std::cos(w), v = r * std::sin(w);
+      s.points.emplace_back(c[i][0] + u * ni[0] + v * bi[0], c[i][1] + u * ni[1] + v * bi[1], c[i][2] + u * ni[2] + v * bi[2]);
+    }
+  }
+  // (n, b, t) is right-handed: as in tube(), a quad is (p, q1, p1) and (p, q, q1), outward.
+  for(std::size_t i = 0; i < rings; ++i)
+    for(std::size_t j = 0; j < around; ++j) {
+      const std::size_t p = i * around + j, q = i * around + (j + 1) % around;
+      const std::size_t p1 = (i + 1) % rings * around + j, q1 = (i + 1) % rings * around + (j + 1) % around;
+      s.polygons.push_back({p, q1, p1});
+      s.polygons.push_back({p, q, q1});
+    }
+  return s;
+}
+
+// The trefoil knot, the (2, 3) torus knot on the torus of radii 2 and 1.
+inline std::array<double, 3> trefoil(double t)
+{
+  const double a = 2 * 3.14159265358979323846 * t;
+  return {(2 + std::cos(3 * a)) * std::cos(2 * a), (2 + std::cos(3 * a)) * std::sin(2 * a), std::sin(3 * a)};
+}
+
 } // namespace meccano_test
 
 #endif

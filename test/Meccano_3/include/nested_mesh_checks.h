@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace meccano_test {
@@ -28,10 +29,35 @@ inline double signed_volume6(const Nested_mesh& m, const std::array<Index, 4>& v
   return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
 
-// Checks that the leaves form a conforming mesh of the box: matching neighbours, every face of one
-// leaf on the box boundary, no vertex in the middle of a leaf edge, positive orientation, exact volume
-// (to rounding only when the cells' coordinates are not dyadic, as in a block of 3 cells).
-inline void expect_conforming(const Nested_mesh& m, bool exact_volume = true)
+// The id of the boundary face with corners a, b, c found from the geometry alone: the side of the
+// box (`polycube` null) or of the polycube whose plane holds it and toward which no cell lies; 0 when
+// it is on no such plane.
+inline int expected_boundary_id(const Nested_mesh& m, const CGAL::Meccano_3::Polycube* polycube,
+                                const std::array<double, 3>& a, const std::array<double, 3>& b,
+                                const std::array<double, 3>& c)
+{
+  for(int axis = 0; axis < 3; ++axis) {
+    if(a[axis] != b[axis] || a[axis] != c[axis]) continue;
+    const double x = a[axis];
+    if(!polycube) return x == 0. ? 2 * axis + 2 : x == m.extent()[axis] ? 2 * axis + 1 : 0;
+    if(x != std::floor(x)) return 0;
+    CGAL::Meccano_3::Polycube::Cell above, below;
+    for(int k = 0; k < 3; ++k) above[k] = int(std::floor((a[k] + b[k] + c[k]) / 3.));
+    above[axis] = int(x);
+    below = above;
+    --below[axis];
+    const bool up = polycube->contains(above), down = polycube->contains(below);
+    return up == down ? 0 : down ? 2 * axis + 1 : 2 * axis + 2;
+  }
+  return 0;
+}
+
+// Checks that the leaves form a conforming mesh of the box (or of `polycube`): matching neighbours,
+// every face of one leaf on the boundary with the id of its side, no vertex in the middle of a leaf
+// edge, positive orientation, exact volume (to rounding only when the cells' coordinates are not
+// dyadic, as in a block of 3 cells).
+inline void expect_conforming(const Nested_mesh& m, bool exact_volume = true,
+                              const CGAL::Meccano_3::Polycube* polycube = nullptr)
 {
   struct Face_use { std::array<Index, 3> key; Index element; int face; };
   std::vector<Face_use> faces;
@@ -69,8 +95,9 @@ inline void expect_conforming(const Nested_mesh& m, bool exact_volume = true)
   EXPECT_EQ(leaves, m.number_of_leaves());
   EXPECT_EQ(std::size_t(std::count(used.begin(), used.end(), 1)), m.number_of_vertices());
   const auto& x = m.extent();
-  if(exact_volume) EXPECT_EQ(volume6, 6. * x[0] * x[1] * x[2]);
-  else EXPECT_NEAR(volume6, 6. * x[0] * x[1] * x[2], 1e-12 * x[0] * x[1] * x[2]);
+  const double volume = polycube ? double(polycube->cells().size()) : x[0] * x[1] * x[2];
+  if(exact_volume) EXPECT_EQ(volume6, 6. * volume);
+  else EXPECT_NEAR(volume6, 6. * volume, 1e-12 * volume);
   std::sort(faces.begin(), faces.end(), [](const Face_use& a, const Face_use& b) { return a.key < b.key; });
   std::size_t overshared = 0, bad_boundary = 0, bad_neighbours = 0;
   for(std::size_t i = 0; i < faces.size();) {
@@ -78,8 +105,11 @@ inline void expect_conforming(const Nested_mesh& m, bool exact_volume = true)
     while(j < faces.size() && faces[j].key == faces[i].key) ++j;
     const Face_use& u = faces[i];
     if(j - i > 2) ++overshared;
-    else if(j - i == 1)
-      bad_boundary += m.element(u.element).neighbors[u.face] != Nested_mesh::none || m.boundary_face_id(u.element, u.face) == 0;
+    else if(j - i == 1) {
+      const int expected = expected_boundary_id(m, polycube, m.point(u.key[0]), m.point(u.key[1]), m.point(u.key[2]));
+      bad_boundary += m.element(u.element).neighbors[u.face] != Nested_mesh::none || expected == 0 ||
+                      m.boundary_face_id(u.element, u.face) != expected;
+    }
     else {
       const Face_use& w = faces[i + 1];
       bad_neighbours += m.element(u.element).neighbors[u.face] != w.element ||
@@ -88,7 +118,7 @@ inline void expect_conforming(const Nested_mesh& m, bool exact_volume = true)
     i = j;
   }
   EXPECT_EQ(overshared, 0u);
-  EXPECT_EQ(bad_boundary, 0u) << "faces of one leaf that are not on the box boundary";
+  EXPECT_EQ(bad_boundary, 0u) << "faces of one leaf not on the boundary, or with another side's id";
   EXPECT_EQ(bad_neighbours, 0u);
 }
 

@@ -1,0 +1,211 @@
+// Copyright (c) 2026 The Meccano_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A polycube of a solid's genus from the cells of a grid whose centres lie inside it: the topology of
+// a polycube meccano, found automatically. The grid is refined until the cells have the solid's genus.
+
+#ifndef CGAL_MECCANO_3_VOXEL_POLYCUBE_H
+#define CGAL_MECCANO_3_VOXEL_POLYCUBE_H
+
+#include <CGAL/license/Meccano_3.h>
+
+#include <CGAL/Meccano_3/Meccano_result.h>
+#include <CGAL/Meccano_3/Polycube.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Meccano_3 {
+namespace internal {
+
+// Which cells of a block of n[0] x n[1] x n[2] are full, in one flat array (x fastest).
+class Cell_grid
+{
+public:
+  explicit Cell_grid(const std::array<int, 3>& n) : n_(n), full_(std::size_t(n[0]) * n[1] * n[2], 0) {}
+
+  std::size_t size() const { return full_.size(); }
+  std::size_t index(const Polycube::Cell& c) const { return std::size_t(c[0]) + std::size_t(n_[0]) * (c[1] + std::size_t(n_[1]) * c[2]); }
+  Polycube::Cell cell(std::size_t i) const { return {int(i % n_[0]), int(i / n_[0] % n_[1]), int(i / n_[0] / n_[1])}; }
+  bool in_block(const Polycube::Cell& c) const
+  {
+    return c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < n_[0] && c[1] < n_[1] && c[2] < n_[2];
+  }
+  bool full(std::size_t i) const { return full_[i] != 0; }
+  void set(std::size_t i, bool full) { full_[i] = full; }
+
+  // Marks in `reached` the cells of the same state (full or empty) as `seed` that it reaches
+  // through shared faces; returns how many.
+  std::size_t flood(std::size_t seed, std::vector<std::uint8_t>& reached) const
+  {
+    std::vector<std::size_t> stack{seed};
+    reached[seed] = 1;
+    std::size_t count = 0;
+    while(!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      ++count;
+      for(int id = 1; id <= 6; ++id) {
+        const Polycube::Cell n = Polycube::neighbor(cell(i), cube_face(id));
+        if(!in_block(n)) continue;
+        const std::size_t j = index(n);
+        if(!reached[j] && full_[j] == full_[seed]) {
+          reached[j] = 1;
+          stack.push_back(j);
+        }
+      }
+    }
+    return count;
+  }
+
+  // Empties the full cells outside the largest face-connected piece (the first in index order among
+  // pieces of one size); returns how many.
+  std::size_t keep_largest_piece()
+  {
+    std::vector<std::uint8_t> reached(size(), 0), best;
+    std::size_t best_count = 0, total = 0;
+    for(std::size_t i = 0; i < size(); ++i)
+      if(full_[i] && !reached[i]) {
+        std::vector<std::uint8_t> piece(size(), 0);
+        const std::size_t count = flood(i, piece);
+        total += count;
+        for(std::size_t j = 0; j < size(); ++j) reached[j] |= piece[j];
+        if(count > best_count) {
+          best_count = count;
+          best.swap(piece);
+        }
+      }
+    for(std::size_t i = 0; i < size(); ++i) full_[i] = full_[i] && best[i];
+    return total - best_count;
+  }
+
+  // Fills the empty cells that do not reach the block's outer layer; returns how many.
+  std::size_t fill_cavities()
+  {
+    std::vector<std::uint8_t> outside(size(), 0);
+    for(std::size_t i = 0; i < size(); ++i) {
+      const Polycube::Cell c = cell(i);
+      const bool outer = c[0] == 0 || c[1] == 0 || c[2] == 0 || c[0] == n_[0] - 1 || c[1] == n_[1] - 1 || c[2] == n_[2] - 1;
+      if(outer && !full_[i] && !outside[i]) flood(i, outside);
+    }
+    std::size_t filled = 0;
+    for(std::size_t i = 0; i < size(); ++i)
+      if(!full_[i] && !outside[i]) {
+        full_[i] = 1;
+        ++filled;
+      }
+    return filled;
+  }
+
+  std::vector<Polycube::Cell> full_cells() const
+  {
+    std::vector<Polycube::Cell> cells;
+    for(std::size_t i = 0; i < size(); ++i)
+      if(full_[i]) cells.push_back(cell(i));
+    return cells;
+  }
+
+private:
+  std::array<int, 3> n_;
+  std::vector<std::uint8_t> full_;
+};
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Stages
+/// A polycube of the genus of the closed surface `tm` (one component), from a grid of cubic cells
+/// aligned with its bounding box, `resolution` cells along the box's longest side: the cells whose
+/// centre is inside the solid, the largest face-connected piece of them, its cavities filled, and
+/// around each grid point where its boundary is not a disk the eight cells filled, until it is a
+/// valid polycube (`Polycube_check::is_valid()`). When its genus is not the surface's (a handle
+/// thinner than the cells is lost, or cells close a gap), the resolution doubles, up to
+/// `max_resolution` (at most 256: up to 16.8 million cells, each tested inside). The grid point (i, j, k) lies at `report.origin` + (i, j, k) `report.cell_size`
+/// in the solid's coordinates; the block has a layer of empty cells all around the solid.
+/// `report.status` is `Error_code::PLACEMENT_FAILED` when no resolution gives a valid polycube of
+/// the surface's genus.
+template <class TriangleMesh>
+Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, int resolution = 8,
+                        int max_resolution = 128)
+{
+  using Point = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  const auto start = std::chrono::steady_clock::now();
+  report = Voxel_polycube_report();
+  report.surface_genus = int(2 - (long(num_vertices(tm)) - long(num_edges(tm)) + long(num_faces(tm)))) / 2;
+  Tree tree(faces(tm).first, faces(tm).second, tm);
+  const CGAL::Side_of_triangle_mesh<TriangleMesh, K> inside(tree);
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(tm);
+  const double longest = std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+  Polycube polycube({});
+  for(int n = std::max(resolution, 1); n <= std::min(max_resolution, 256); n *= 2) {
+    ++report.resolutions_tried;
+    report.resolution = n;
+    report.cell_size = longest / n;
+    // The solid's box centred in a block with an empty layer around it.
+    std::array<int, 3> cells;
+    for(int a = 0; a < 3; ++a) {
+      const double extent = box.max(a) - box.min(a);
+      cells[a] = int(std::ceil(extent / report.cell_size)) + 2;
+      report.origin[a] = 0.5 * (box.min(a) + box.max(a)) - 0.5 * cells[a] * report.cell_size;
+    }
+    internal::Cell_grid grid(cells);
+    report.inside_cells = 0;
+    for(std::size_t i = 0; i < grid.size(); ++i) {
+      const Polycube::Cell c = grid.cell(i);
+      const Point centre(report.origin[0] + (c[0] + 0.5) * report.cell_size, report.origin[1] + (c[1] + 0.5) * report.cell_size,
+                         report.origin[2] + (c[2] + 0.5) * report.cell_size);
+      const bool in = inside(centre) == CGAL::ON_BOUNDED_SIDE;
+      grid.set(i, in);
+      report.inside_cells += in;
+    }
+    report.removed_cells = grid.keep_largest_piece();
+    report.added_cells = 0;
+    // Each round fills cells next to the polycube; a round limit keeps them within the block.
+    for(int round = 0; round < n; ++round) {
+      report.added_cells += grid.fill_cavities();
+      polycube = Polycube(grid.full_cells());
+      const std::vector<Polycube::Cell> pinched = polycube.nonmanifold_vertices();
+      if(pinched.empty()) break;
+      for(const Polycube::Cell& p : pinched)
+        for(int o = 0; o < 8; ++o) {
+          const Polycube::Cell c{p[0] - 1 + (o & 1), p[1] - 1 + (o >> 1 & 1), p[2] - 1 + (o >> 2 & 1)};
+          if(grid.in_block(c) && !grid.full(grid.index(c))) {
+            grid.set(grid.index(c), true);
+            ++report.added_cells;
+          }
+        }
+    }
+    report.check = polycube.check();
+    if(report.check.is_valid() && report.check.genus == report.surface_genus) break;
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(!report.check.is_valid() || report.check.genus != report.surface_genus) {
+    report.status = Error_code::PLACEMENT_FAILED;
+    report.message = "no polycube of the surface's genus " + std::to_string(report.surface_genus) + " up to " +
+                     std::to_string(report.resolution) + " cells along the longest side (there: " +
+                     (report.check.is_valid() ? "genus " + std::to_string(report.check.genus)
+                                              : std::to_string(report.check.cells) + " cells, " +
+                                                  std::to_string(report.check.components) + " pieces") + ")";
+  }
+  return polycube;
+}
+
+} // namespace Meccano_3
+} // namespace CGAL
+
+#endif // CGAL_MECCANO_3_VOXEL_POLYCUBE_H
