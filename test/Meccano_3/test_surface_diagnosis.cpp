@@ -349,6 +349,11 @@ TEST(SurfaceDiagnosis, LengthsBeyondTheFileRefusedBeforeReading)
     << glued_counts.message;
   EXPECT_EQ(diagnose_bytes("split_counts.off", "OFF\n4+4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n").status,
             Error_code::SUCCESS);
+  // BINARY as the reader scans a keyword: up to its first other character (the fuzzer's).
+  const Surface_diagnosis glued_binary = diagnose_bytes("glued_binary.off", std::string("OFF\nBINARY\x10" "000\x1a" "4 p\n0 0 0\n1 0\xe8\x03 3\n"));
+  EXPECT_EQ(glued_binary.status, Error_code::UNREADABLE_INPUT) << glued_binary.message;
+  EXPECT_NE(glued_binary.message.find("its header announces 807415840 points, 805974304 faces, more than its 33 bytes"),
+            std::string::npos) << glued_binary.message;
   const Surface_diagnosis counts = diagnose_bytes("counts.off", binary_off(false, 3, 100000000));
   EXPECT_NE(counts.message.find("its header announces 100000000 points, 4 faces, more than its"), std::string::npos) << counts.message;
   for(const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"})

@@ -182,7 +182,11 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
   };
   std::string token;
   if(!next(token)) return true;
-  if(token == "BINARY") {
+  // A word that does not start with a digit is a keyword to the reader, up to its first character
+  // that is neither a letter nor a digit ("BINARY\x10..." is BINARY); any other than BINARY fails.
+  const std::size_t keyword_end = std::size_t(
+    std::find_if(token.begin(), token.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }) - token.begin());
+  if(keyword_end == 6 && token.compare(0, 6, "BINARY") == 0) {
     // Big-endian: the counts, then per point (3 + w) floats, as many for its normal, (2 + w) for its
     // texture coordinates, then per face its count and its indices (CGAL's reader reads no colours).
     if(!from_line) std::getline(in, token);
