@@ -354,6 +354,11 @@ TEST(SurfaceDiagnosis, LengthsBeyondTheFileRefusedBeforeReading)
   EXPECT_EQ(glued_binary.status, Error_code::UNREADABLE_INPUT) << glued_binary.message;
   EXPECT_NE(glued_binary.message.find("its header announces 807415840 points, 805974304 faces, more than its 33 bytes"),
             std::string::npos) << glued_binary.message;
+  // A PLY element's count as the reader reads it, into a std::size_t: "-1e-..." is 2^64 - 1, over
+  // which it looped (the fuzzer's).
+  const Surface_diagnosis wrapped = diagnose_bytes("wrapped.ply", "ply\nformat ascii 1.0\nelement ve -1e-x 0\nend_header\n");
+  EXPECT_EQ(wrapped.status, Error_code::UNREADABLE_INPUT) << wrapped.message;
+  EXPECT_NE(wrapped.message.find("its header announces -1 ve elements"), std::string::npos) << wrapped.message;
   const Surface_diagnosis counts = diagnose_bytes("counts.off", binary_off(false, 3, 100000000));
   EXPECT_NE(counts.message.find("its header announces 100000000 points, 4 faces, more than its"), std::string::npos) << counts.message;
   for(const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"})

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <istream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -311,12 +312,14 @@ inline bool read_ply_header(std::istream& in, Ply_header& h, std::string& why)
     } else if(key == "end_header") {
       break;
     } else if(key == "element") {
-      double n = 0;
-      if(fields >> name >> n) {
-        if(!(n >= 0)) { // the reader would take it as a huge unsigned count
-          why = "its header announces " + count_text(n) + " " + name + " elements";
+      // The count as the reader reads it, into a std::size_t: "-1" (or "-1e-5") is 2^64 - 1 to it.
+      std::size_t count = 0;
+      if(fields >> name >> count) {
+        if(count > std::numeric_limits<std::size_t>::max() / 2) { // a negative count: it would loop for ever
+          why = "its header announces -" + std::to_string(0 - count) + " " + name + " elements";
           return false;
         }
+        const double n = double(count);
         element = name;
         h.elements.emplace_back(name + (name == "vertex" ? " records" : " elements"), n);
         h.names.push_back(name);
