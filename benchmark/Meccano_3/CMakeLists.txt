@@ -14,6 +14,8 @@ add_executable(benchmark_adaptivity benchmark_adaptivity.cpp)
 target_link_libraries(benchmark_adaptivity PRIVATE CGAL::Meccano_3)
 add_executable(compare_relocations compare_relocations.cpp)
 target_link_libraries(compare_relocations PRIVATE CGAL::Meccano_3)
+add_executable(voxel_polycubes voxel_polycubes.cpp)
+target_link_libraries(voxel_polycubes PRIVATE CGAL::Meccano_3)
 # The comparison with TetGen and CGAL Mesh_3.
 if(TARGET TetGen::TetGen)
   add_executable(compare_meshers compare_meshers.cpp)
