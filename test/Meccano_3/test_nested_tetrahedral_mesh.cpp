@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -418,6 +419,10 @@ TEST(NestedMesh, PolycubeMeshesConformInThreeClasses)
     EXPECT_LE(classes.size(), 3u);
     for(double q : classes) EXPECT_TRUE(q == 0.755952630 || q == 0.761952505 || q == 0.8) << q;
   }
+  // No mesh of what is not a polycube meccano, nor of cells beyond the coordinates' range.
+  EXPECT_THROW(Mesh(Polycube({{0, 0, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}})), std::invalid_argument);
+  EXPECT_THROW(Mesh(Polycube({})), std::invalid_argument);
+  EXPECT_THROW(Polycube({{0, 0, std::numeric_limits<int>::max()}}), std::out_of_range);
   // A block as a polycube is the box meccano of unit cells, vertex for vertex.
   Mesh box({3., 2., 1.}, {3, 2, 1}), block(Polycube::block({3, 2, 1}));
   ASSERT_EQ(box.number_of_vertices(), block.number_of_vertices());

@@ -83,11 +83,14 @@ public:
   /// meccano's cell: they match across shared faces whatever the cells, so the mesh conforms and
   /// keeps the three similarity classes. The vertices are the cells' corners in the order of z, y,
   /// x; the elements are listed cell by cell in the order of `p.cells()`, six per cell. `extent()` is
-  /// the highest corner of the cells. \pre `p.check().is_valid()`
+  /// the highest corner of the cells. Throws `std::invalid_argument` when `p.check()` is not valid
+  /// (around an edge or a corner where cells meet alone, a bisection would miss the cells on the
+  /// other side).
   explicit Nested_tetrahedral_mesh(const Polycube& p)
   {
-    if(p.cells().empty() || double(p.cells().size()) > double(none) / 64)
+    if(double(p.cells().size()) > double(none) / 64)
       throw std::length_error("Nested_tetrahedral_mesh: the number of cubes is out of range");
+    if(!p.check().is_valid()) throw std::invalid_argument("Nested_tetrahedral_mesh: the polycube is not valid");
     extent_ = {-INFINITY, -INFINITY, -INFINITY};
     for(const Polycube::Cell& c : p.cells())
       for(int a = 0; a < 3; ++a) extent_[a] = std::max(extent_[a], c[a] + 1.);

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -51,9 +52,13 @@ public:
     std::array<int, 2> low, high;
   };
 
-  /// The polycube of `cells` (in any order; repeated cells count once).
+  /// The polycube of `cells` (in any order; repeated cells count once). Throws `std::out_of_range`
+  /// when a coordinate lies beyond +-2^30 (the cells' corners and neighbours must stay in `int`).
   explicit Polycube(std::vector<Cell> cells) : cells_(std::move(cells))
   {
+    for(const Cell& c : cells_)
+      for(int x : c)
+        if(x < -(1 << 30) || x > (1 << 30)) throw std::out_of_range("Polycube: a cell coordinate beyond 2^30");
     std::sort(cells_.begin(), cells_.end(), by_z_y_x);
     cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
     for(const Cell& c : cells_)
