@@ -22,7 +22,6 @@
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
-#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -412,9 +411,7 @@ private:
     auto corner_of = [](const Polycube::Cell& c, int bits) {
       return Polycube::Cell{c[0] + (bits & 1), c[1] + (bits >> 1 & 1), c[2] + (bits >> 2 & 1)};
     };
-    auto by_z_y_x = [](const Polycube::Cell& a, const Polycube::Cell& b) {
-      return std::tie(a[2], a[1], a[0]) < std::tie(b[2], b[1], b[0]);
-    };
+    const auto by_z_y_x = &Polycube::by_z_y_x;
     std::vector<Polycube::Cell> corners;
     for(const Polycube::Cell& c : p.cells())
       for(int bits = 0; bits < 8; ++bits) corners.push_back(corner_of(c, bits));

@@ -118,7 +118,7 @@ public:
       i = j;
     }
     for(std::uint32_t s = 0; s < boundary_.size(); ++s) r.boundary_components += square_sets.find(s) == s;
-    r.nonmanifold_vertices = nonmanifold_vertices().size();
+    r.nonmanifold_vertices = std::size_t(std::count_if(vertices.begin(), vertices.end(), [this](const Cell& v) { return !is_manifold_vertex(v); }));
     r.euler_characteristic = long(vertices.size()) - long(edge_count) + long(boundary_.size());
     if(r.is_valid()) r.genus = int((2 - r.euler_characteristic) / 2);
     return r;
@@ -177,14 +177,16 @@ public:
     return points;
   }
 
-  /// The two axes other than `axis`, in increasing order.
-  static std::pair<int, int> in_plane_axes(int axis) { return {axis == 0 ? 1 : 0, axis == 2 ? 1 : 2}; }
-
-private:
+  /// The order of cells and grid points: by z, then y, then x.
   static bool by_z_y_x(const Cell& a, const Cell& b)
   {
     return std::tie(a[2], a[1], a[0]) < std::tie(b[2], b[1], b[0]);
   }
+
+  /// The two axes other than `axis`, in increasing order.
+  static std::pair<int, int> in_plane_axes(int axis) { return {axis == 0 ? 1 : 0, axis == 2 ? 1 : 2}; }
+
+private:
 
   // The four edges of a boundary square, each as its lower end and its axis.
   static std::array<std::pair<Cell, int>, 4> square_edges(const Square& s)

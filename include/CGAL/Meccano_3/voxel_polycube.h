@@ -72,22 +72,23 @@ public:
   }
 
   // Empties the full cells outside the largest face-connected piece (the first in index order among
-  // pieces of one size); returns how many.
+  // pieces of one size); returns how many. Two floods over the grid whatever the number of pieces.
   std::size_t keep_largest_piece()
   {
-    std::vector<std::uint8_t> reached(size(), 0), best;
-    std::size_t best_count = 0, total = 0;
+    std::vector<std::uint8_t> reached(size(), 0);
+    std::size_t best_seed = size(), best_count = 0, total = 0;
     for(std::size_t i = 0; i < size(); ++i)
       if(full_[i] && !reached[i]) {
-        std::vector<std::uint8_t> piece(size(), 0);
-        const std::size_t count = flood(i, piece);
+        const std::size_t count = flood(i, reached);
         total += count;
-        for(std::size_t j = 0; j < size(); ++j) reached[j] |= piece[j];
         if(count > best_count) {
           best_count = count;
-          best.swap(piece);
+          best_seed = i;
         }
       }
+    if(best_seed == size()) return 0;
+    std::vector<std::uint8_t> best(size(), 0);
+    flood(best_seed, best);
     for(std::size_t i = 0; i < size(); ++i) full_[i] = full_[i] && best[i];
     return total - best_count;
   }
