@@ -11,69 +11,12 @@
 
 #include <CGAL/Meccano_3/Meccano_mesh_3.h>
 #include <CGAL/Meccano_3/Meccano_result.h>
-#include <CGAL/Meccano_3/Tetrahedron_soup.h>
 #include <CGAL/Meccano_3/parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/property_map.h>
-
-#include <chrono>
-#include <new>
-#include <vector>
 
 namespace CGAL {
-
-namespace Meccano_3 {
-namespace internal {
-
-// `meccano_mesh_3()`, which catches what it cannot allocate: a `Meccano_mesh_3` built, then stored in
-// the C3T3.
-template <class TriangleMesh, class C3T3, class NamedParameters>
-Meccano_result meccano_mesh_3_stages(const TriangleMesh& surface, C3T3& c3t3, const NamedParameters& np)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  namespace mnp = Meccano_3::internal_np;
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel; // the package computes in doubles
-  c3t3.clear();
-  Meccano_mesh_3<K> mesh;
-  Meccano_result result = mesh.build(surface, np);
-  if(!result.success()) return result;
-
-  const auto output_start = std::chrono::steady_clock::now();
-  // The mesh as arrays, then the mesh object (with the refinement tree) freed before the C3T3 is
-  // made: the C3T3 reuses its memory.
-  const Tetrahedron_soup<K::Point_3> soup = mesh.tetrahedron_soup();
-  const std::vector<K::Point_3> cube_points = mesh.cube_points();
-  Cube_surface_map<K>* map_output =
-    choose_parameter(get_parameter(np, mnp::surface_map_output), static_cast<Cube_surface_map<K>*>(nullptr));
-  if(map_output) *map_output = mesh.take_surface_map();
-  mesh.clear();
-  std::vector<typename C3T3::Vertex_handle> handles;
-  if(!Meccano_3::tetrahedron_soup_to_c3t3(soup, c3t3, &handles)) {
-    c3t3.clear();
-    result.status = Error_code::OUTPUT_FAILED;
-    result.message = "the mesh could not be stored in the C3T3";
-    return result;
-  }
-  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, mnp::parameterization_map_t>::value) {
-    auto parameterization = get_parameter(np, mnp::parameterization_map);
-    using Value = typename boost::property_traits<decltype(parameterization)>::value_type;
-    for(std::size_t v = 0; v < handles.size(); ++v)
-      put(parameterization, handles[v], Value(cube_points[v].x(), cube_points[v].y(), cube_points[v].z()));
-  }
-  const double output_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - output_start).count();
-  result.seconds_of(Meccano_stage::OUTPUT) = output_seconds;
-  result.total_seconds += output_seconds;
-  auto visitor = choose_parameter(get_parameter(np, mnp::visitor), Default_meccano_visitor());
-  visitor(Meccano_stage::OUTPUT, result);
-  return result;
-}
-
-} // namespace internal
-} // namespace Meccano_3
 
 /*!
 \ingroup PkgMeccano3Ref
@@ -286,16 +229,8 @@ template <class TriangleMesh, class C3T3, class NamedParameters = Meccano_3::Nam
 Meccano_3::Meccano_result meccano_mesh_3(const TriangleMesh& surface, C3T3& c3t3,
                                          const NamedParameters& np = Meccano_3::parameters::default_values())
 {
-  try {
-    return Meccano_3::internal::meccano_mesh_3_stages(surface, c3t3, np);
-  } catch(const std::bad_alloc&) {
-    c3t3.clear();
-    Meccano_3::Meccano_result result;
-    result.status = Meccano_3::Error_code::OUT_OF_MEMORY;
-    result.message = "the memory ran out (an allocation failed): raise the tolerance, or lower max_memory so that "
-                     "the refinement stops before";
-    return result;
-  }
+  Meccano_3::Meccano_mesh_3<CGAL::Exact_predicates_inexact_constructions_kernel> mesh; // the package computes in doubles
+  return mesh.build_into(surface, c3t3, np);
 }
 
 } // namespace CGAL

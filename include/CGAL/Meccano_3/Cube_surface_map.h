@@ -513,6 +513,21 @@ private:
     return true;
   }
 
+  // The partition's corners on the patch's border, in the order of its border cycle, and their ids.
+  static void border_corners(const Surface_partition& partition, const Patch_mesh& mesh, const std::vector<Index>& global,
+                             typename Patch_mesh::Halfedge_index border,
+                             std::vector<typename Patch_mesh::Vertex_index>& corners, std::vector<int>& corner_ids)
+  {
+    for(auto h : CGAL::halfedges_around_face(border, mesh)) {
+      const Index g = global[mesh.source(h)];
+      for(int c = 0; c < 8; ++c)
+        if(partition.corners[c] == g) {
+          corners.push_back(mesh.source(h));
+          corner_ids.push_back(c);
+        }
+    }
+  }
+
   void map_patch(const Surface_partition& partition, int f, Face_map_report& report)
   {
     namespace SMP = CGAL::Surface_mesh_parameterization;
@@ -529,7 +544,6 @@ private:
     report.patch_vertices[f - 1] = num_vertices(mesh);
     report.patch_triangles[f - 1] = num_faces(mesh);
 
-    // The patch's four corners, in the order of its border cycle.
     typename Mesh::Halfedge_index border;
     for(auto h : mesh.halfedges())
       if(mesh.is_border(h)) {
@@ -538,14 +552,7 @@ private:
       }
     std::vector<vertex_descriptor> corners;
     std::vector<int> corner_ids;
-    for(auto h : CGAL::halfedges_around_face(border, mesh)) {
-      const Index g = global[mesh.source(h)];
-      for(int c = 0; c < 8; ++c)
-        if(partition.corners[c] == g) {
-          corners.push_back(mesh.source(h));
-          corner_ids.push_back(c);
-        }
-    }
+    border_corners(partition, mesh, global, border, corners, corner_ids);
     if(corners.size() != 4) {
       report.status = Error_code::FACE_MAP_FAILED;
       report.message = "patch " + std::to_string(f) + " has " + std::to_string(corners.size()) +

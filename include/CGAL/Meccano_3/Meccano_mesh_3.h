@@ -184,10 +184,7 @@ public:
     } catch(const std::bad_alloc&) {
       clear();
       result_ = Meccano_result();
-      result_.status = Error_code::OUT_OF_MEMORY;
-      result_.message = "the memory ran out (an allocation failed): raise the tolerance, or lower max_memory so that "
-                        "the refinement stops before";
-      return result_;
+      return out_of_memory(result_);
     } catch(const std::length_error& e) {
       // The nested mesh's limits (2^32 elements, level 255) or the cell size's bisections.
       clear();
@@ -195,6 +192,25 @@ public:
       result_.message = e.what();
       return result_;
     }
+  }
+
+  /// Meshes the solid as `build()` does, then moves the mesh into `c3t3` as `CGAL::meccano_mesh_3()`
+  /// does, with its named parameters `parameterization_map` and `surface_map_output` (the output
+  /// stage, timed and seen by the visitor). This object is left empty: the C3T3 takes its memory. On
+  /// failure `c3t3` is empty.
+  template <class TriangleMesh, class C3T3, class NamedParameters = Named_parameters<bool, CGAL::internal_np::all_default_t>>
+  Meccano_result build_into(const TriangleMesh& surface, C3T3& c3t3, const NamedParameters& np = parameters::default_values())
+  {
+    c3t3.clear();
+    if(!build(surface, np).success()) return result_;
+    try {
+      move_into(c3t3, np);
+    } catch(const std::bad_alloc&) {
+      clear();
+      c3t3.clear();
+      out_of_memory(result_);
+    }
+    return result_;
   }
 
   void clear()
@@ -384,6 +400,47 @@ private:
     placement.size = unit_.from_unit(placement.size);
     placement.clearance = unit_.from_unit(placement.clearance);
     for(double& e : placement.extents) e = unit_.from_unit(e);
+  }
+
+  static Meccano_result& out_of_memory(Meccano_result& result)
+  {
+    result.status = Error_code::OUT_OF_MEMORY;
+    result.message = "the memory ran out (an allocation failed): raise the tolerance, or lower max_memory so that "
+                     "the refinement stops before";
+    return result;
+  }
+
+  // The output stage of `build_into()`: the mesh as arrays, then this object (with the refinement
+  // tree) freed before the C3T3 is made, which reuses its memory.
+  template <class C3T3, class NamedParameters>
+  void move_into(C3T3& c3t3, const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    namespace mnp = Meccano_3::internal_np;
+    const auto output_start = std::chrono::steady_clock::now();
+    const Tetrahedron_soup<Point_3> soup = tetrahedron_soup();
+    const std::vector<Point_3> points_on_cube = cube_points();
+    Map* map_output = choose_parameter(get_parameter(np, mnp::surface_map_output), static_cast<Map*>(nullptr));
+    if(map_output) *map_output = take_surface_map();
+    clear();
+    std::vector<typename C3T3::Vertex_handle> handles;
+    if(!internal::tetrahedron_soup_to_c3t3(soup, internal::sorted_face_uses(soup.tetrahedra), c3t3, &handles)) {
+      result_.status = Error_code::OUTPUT_FAILED;
+      result_.message = "the mesh could not be stored in the C3T3";
+      return;
+    }
+    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, mnp::parameterization_map_t>::value) {
+      auto parameterization = get_parameter(np, mnp::parameterization_map);
+      using Value = typename boost::property_traits<decltype(parameterization)>::value_type;
+      for(std::size_t v = 0; v < handles.size(); ++v)
+        put(parameterization, handles[v], Value(points_on_cube[v].x(), points_on_cube[v].y(), points_on_cube[v].z()));
+    }
+    const double output_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - output_start).count();
+    result_.seconds_of(Meccano_stage::OUTPUT) = output_seconds;
+    result_.total_seconds += output_seconds;
+    auto visitor = choose_parameter(get_parameter(np, mnp::visitor), Default_meccano_visitor());
+    visitor(Meccano_stage::OUTPUT, result_);
   }
 
   template <class TriangleMesh, class NamedParameters>

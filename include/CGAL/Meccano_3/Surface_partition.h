@@ -201,6 +201,108 @@ enum class Island_merge
   LARGEST_FIRST   // the same, the largest pieces first
 };
 
+// The edge-connected pieces of the patches of `labels`: each piece's area and label, and its patch's largest.
+struct Patch_pieces
+{
+  std::uint32_t count = 0;
+  std::vector<std::uint32_t> component; // of each triangle
+  std::vector<double> area;
+  std::vector<std::uint8_t> label;
+  std::array<std::uint32_t, 7> largest; // of each label
+  Patch_pieces(const Triangle_surface& s, const std::vector<double>& triangle_area, const std::vector<std::uint8_t>& labels)
+    : component(patch_components(s, labels, count)), area(count, 0.), label(count, 0)
+  {
+    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
+      area[component[f]] += triangle_area[f];
+      label[component[f]] = labels[f];
+    }
+    largest.fill(Triangle_surface::none);
+    for(std::uint32_t c = 0; c < count; ++c) {
+      std::uint32_t& l = largest[label[c]];
+      if(l == Triangle_surface::none || area[c] > area[l]) l = c;
+    }
+  }
+};
+
+// Where each piece but its patch's largest goes (0: it stays; 7: shared out among its neighbours),
+// and in `most` its most common neighbouring label.
+inline std::vector<std::uint8_t> island_targets(const Triangle_surface& s, const std::vector<std::uint8_t>& label,
+                                                const Patch_pieces& pieces, bool keep_opposites_apart,
+                                                std::vector<std::uint8_t>& most)
+{
+  std::vector<std::array<std::uint32_t, 7>> contacts(pieces.count);
+  for(auto& c : contacts) c.fill(0);
+  for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
+    const std::uint32_t f = Triangle_surface::face(h), g = Triangle_surface::face(s.opposite[h]);
+    if(label[f] != label[g]) ++contacts[pieces.component[f]][label[g]];
+  }
+  std::vector<std::uint8_t> target(pieces.count, 0);
+  most.assign(pieces.count, 0);
+  for(std::uint32_t c = 0; c < pieces.count; ++c) {
+    if(pieces.largest[pieces.label[c]] == c) continue;
+    target[c] = most[c] =
+      static_cast<std::uint8_t>(std::max_element(contacts[c].begin() + 1, contacts[c].end()) - contacts[c].begin());
+    if(!keep_opposites_apart) continue;
+    std::uint32_t best = 0;
+    for(std::uint8_t l = 1; l <= 6; ++l) {
+      bool apart = contacts[c][l] > best;
+      for(std::uint8_t m = 1; m <= 6 && apart; ++m) apart = contacts[c][m] == 0 || m == l || faces_adjacent(l, m);
+      if(apart) {
+        best = contacts[c][l];
+        target[c] = l;
+      }
+    }
+    if(best == 0) target[c] = 7;
+  }
+  return target;
+}
+
+// The targets hold for pieces whose neighbours stay: none next to another moved in the same round,
+// the pieces taken by area in `order`.
+inline void one_move_per_neighbourhood(const Triangle_surface& s, const Patch_pieces& pieces, Island_merge order,
+                                       std::vector<std::uint8_t>& target)
+{
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> touching;
+  for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
+    const std::uint32_t c = pieces.component[Triangle_surface::face(h)];
+    const std::uint32_t d = pieces.component[Triangle_surface::face(s.opposite[h])];
+    if(c != d) touching.emplace_back(c, d);
+  }
+  std::sort(touching.begin(), touching.end());
+  touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+  std::vector<std::uint32_t> by_area;
+  for(std::uint32_t c = 0; c < pieces.count; ++c)
+    if(target[c] != 0) by_area.push_back(c);
+  std::stable_sort(by_area.begin(), by_area.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return order == Island_merge::SMALLEST_FIRST ? pieces.area[a] < pieces.area[b] : pieces.area[a] > pieces.area[b];
+  });
+  std::vector<char> blocked(pieces.count, 0);
+  for(std::uint32_t c : by_area) {
+    if(blocked[c]) {
+      target[c] = 0;
+      continue;
+    }
+    auto n = std::lower_bound(touching.begin(), touching.end(), std::make_pair(c, std::uint32_t(0)));
+    for(; n != touching.end() && n->first == c; ++n) blocked[n->second] = 1;
+  }
+}
+
+// The pieces shared out (target 7, their triangles unlabelled) are grown into by their neighbours; a
+// piece whose sharing made opposite patches meet (grown into from both sides) joins `most` whole.
+inline void share_out_pieces(const Triangle_surface& s, const Patch_pieces& pieces, const std::vector<std::uint8_t>& target,
+                             const std::vector<std::uint8_t>& most, std::vector<std::uint8_t>& label)
+{
+  grow_into_unlabelled(s, label);
+  std::vector<char> opposite_met(pieces.count, 0);
+  for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
+    const std::uint32_t f = Triangle_surface::face(h), g = Triangle_surface::face(s.opposite[h]);
+    if(target[pieces.component[f]] == 7 && label[f] != label[g] && !faces_adjacent(label[f], label[g]))
+      opposite_met[pieces.component[f]] = 1;
+  }
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f)
+    if(opposite_met[pieces.component[f]]) label[f] = most[pieces.component[f]];
+}
+
 // Makes each patch one edge-connected piece: smaller pieces join the neighbouring patch they share
 // most edges with. Keeping opposite patches apart, the one among those whose face is adjacent to
 // every other neighbour's (joining any other would make opposite patches meet); a piece without one
@@ -212,92 +314,20 @@ inline std::size_t merge_islands(const Triangle_surface& s, const std::vector<do
   const bool keep_opposites_apart = order != Island_merge::ALL_AT_ONCE;
   std::size_t moved = 0;
   for(int iteration = 0; iteration < (keep_opposites_apart ? 256 : 32); ++iteration) {
-    std::uint32_t count = 0;
-    const std::vector<std::uint32_t> component = patch_components(s, label, count);
-    std::vector<double> component_area(count, 0.);
-    std::vector<std::uint8_t> component_label(count, 0);
-    for(std::uint32_t f = 0; f < s.triangles.size(); ++f) {
-      component_area[component[f]] += area[f];
-      component_label[component[f]] = label[f];
-    }
-    std::array<std::uint32_t, 7> largest;
-    largest.fill(Triangle_surface::none);
-    for(std::uint32_t c = 0; c < count; ++c) {
-      std::uint32_t& l = largest[component_label[c]];
-      if(l == Triangle_surface::none || component_area[c] > component_area[l]) l = c;
-    }
-    if(count <= 6) return moved;
-    // Every other piece goes to its most common neighbouring label.
-    std::vector<std::array<std::uint32_t, 7>> contacts(count);
-    for(auto& c : contacts) c.fill(0);
-    for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
-      const std::uint32_t f = Triangle_surface::face(h), g = Triangle_surface::face(s.opposite[h]);
-      if(label[f] != label[g]) ++contacts[component[f]][label[g]];
-    }
-    std::vector<std::uint8_t> target(count, 0), most(count, 0); // target 0: stays; 7: shared out
-    for(std::uint32_t c = 0; c < count; ++c) {
-      if(largest[component_label[c]] == c) continue;
-      target[c] = most[c] =
-        static_cast<std::uint8_t>(std::max_element(contacts[c].begin() + 1, contacts[c].end()) - contacts[c].begin());
-      if(!keep_opposites_apart) continue;
-      std::uint32_t best = 0;
-      for(std::uint8_t l = 1; l <= 6; ++l) {
-        bool apart = contacts[c][l] > best;
-        for(std::uint8_t m = 1; m <= 6 && apart; ++m) apart = contacts[c][m] == 0 || m == l || faces_adjacent(l, m);
-        if(apart) {
-          best = contacts[c][l];
-          target[c] = l;
-        }
-      }
-      if(best == 0) target[c] = 7;
-    }
-    if(keep_opposites_apart) {
-      // The targets hold for pieces whose neighbours stay: none next to another moved in the same round.
-      std::vector<std::pair<std::uint32_t, std::uint32_t>> touching;
-      for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
-        const std::uint32_t c = component[Triangle_surface::face(h)], d = component[Triangle_surface::face(s.opposite[h])];
-        if(c != d) touching.emplace_back(c, d);
-      }
-      std::sort(touching.begin(), touching.end());
-      touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
-      std::vector<std::uint32_t> by_area;
-      for(std::uint32_t c = 0; c < count; ++c)
-        if(target[c] != 0) by_area.push_back(c);
-      std::stable_sort(by_area.begin(), by_area.end(),
-                       [&](std::uint32_t a, std::uint32_t b) {
-                         return order == Island_merge::SMALLEST_FIRST ? component_area[a] < component_area[b]
-                                                                      : component_area[a] > component_area[b];
-                       });
-      std::vector<char> blocked(count, 0);
-      for(std::uint32_t c : by_area) {
-        if(blocked[c]) {
-          target[c] = 0;
-          continue;
-        }
-        auto n = std::lower_bound(touching.begin(), touching.end(), std::make_pair(c, std::uint32_t(0)));
-        for(; n != touching.end() && n->first == c; ++n) blocked[n->second] = 1;
-      }
-    }
+    const Patch_pieces pieces(s, area, label);
+    if(pieces.count <= 6) return moved;
+    std::vector<std::uint8_t> most;
+    std::vector<std::uint8_t> target = island_targets(s, label, pieces, keep_opposites_apart, most);
+    if(keep_opposites_apart) one_move_per_neighbourhood(s, pieces, order, target);
     bool changed = false, shared = false;
     for(std::uint32_t f = 0; f < s.triangles.size(); ++f)
-      if(target[component[f]] != 0) {
-        label[f] = target[component[f]] == 7 ? 0 : target[component[f]];
+      if(target[pieces.component[f]] != 0) {
+        label[f] = target[pieces.component[f]] == 7 ? 0 : target[pieces.component[f]];
         shared = shared || label[f] == 0;
         ++moved;
         changed = true;
       }
-    if(shared) {
-      grow_into_unlabelled(s, label);
-      // A piece whose sharing made opposite patches meet (its neighbours grew into it from both sides)
-      // joins its most common neighbour whole after all.
-      std::vector<char> opposite_met(count, 0);
-      for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h) {
-        const std::uint32_t f = Triangle_surface::face(h), g = Triangle_surface::face(s.opposite[h]);
-        if(target[component[f]] == 7 && label[f] != label[g] && !faces_adjacent(label[f], label[g])) opposite_met[component[f]] = 1;
-      }
-      for(std::uint32_t f = 0; f < s.triangles.size(); ++f)
-        if(opposite_met[component[f]]) label[f] = most[component[f]];
-    }
+    if(shared) share_out_pieces(s, pieces, target, most, label);
     if(!changed) return moved;
   }
   return moved;
@@ -337,6 +367,63 @@ inline void labels_around(const Triangle_surface& s, const std::vector<std::uint
   } while(h != start);
 }
 
+// The eight corners of a partition, vertices where three patches meet in the cube's order; counts
+// them and the vertices that are neither inside a patch, on one border, nor such a corner in `c`.
+inline std::array<std::uint32_t, 8> partition_corners(const Triangle_surface& s, const std::vector<std::uint8_t>& label,
+                                                      Partition_check& c)
+{
+  std::array<std::uint32_t, 8> corners;
+  corners.fill(Triangle_surface::none);
+  std::vector<std::uint8_t> around, changes;
+  for(std::uint32_t v = 0; v < s.points.size(); ++v) {
+    labels_around(s, label, v, around);
+    changes.clear();
+    for(std::size_t i = 0; i < around.size(); ++i)
+      if(around[i] != around[(i + 1) % around.size()]) changes.push_back(around[(i + 1) % around.size()]);
+    std::vector<std::uint8_t> distinct = changes;
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    if(changes.empty() || (changes.size() == 2 && distinct.size() == 2)) continue;
+    if(changes.size() != 3 || distinct.size() != 3) {
+      ++c.bad_vertices;
+      continue;
+    }
+    ++c.corner_vertices;
+    const int corner = corner_of_faces(changes[0], changes[1], changes[2]);
+    const std::array<int, 3> expected = corner_faces(corner);
+    const int first = int(std::find(expected.begin(), expected.end(), changes[0]) - expected.begin());
+    const bool same_order = expected[(first + 1) % 3] == changes[1];
+    if(!same_order || corners[corner] != Triangle_surface::none) {
+      ++c.bad_vertices;
+      continue;
+    }
+    corners[corner] = v;
+  }
+  return corners;
+}
+
+// The path of border edges between patches f and g from corner vertex `from`, as far as it goes
+// (at most `edges` + 1 vertices).
+inline std::vector<std::uint32_t> border_path(const Triangle_surface& s, const std::vector<std::uint8_t>& label, int f,
+                                              int g, std::uint32_t from, std::uint32_t to, std::size_t edges)
+{
+  std::vector<std::uint32_t> path{from};
+  std::uint32_t previous = Triangle_surface::none;
+  while(path.back() != to && path.size() <= edges + 1) {
+    const std::uint32_t v = path.back(), start = s.out_halfedge[v];
+    std::uint32_t h = start, next = Triangle_surface::none;
+    do {
+      const std::uint8_t a = label[Triangle_surface::face(h)], b = label[Triangle_surface::face(s.opposite[h])];
+      if(((a == f && b == g) || (a == g && b == f)) && s.target(h) != previous) next = s.target(h);
+      h = s.next_around_source(h);
+    } while(h != start && next == Triangle_surface::none);
+    if(next == Triangle_surface::none) break;
+    previous = v;
+    path.push_back(next);
+  }
+  return path;
+}
+
 // Checks every condition of a cube-compatible partition of the closed surface `s` labelled by
 // `label` (a cube face id per triangle); when compatible, fills the corners and borders of `out`.
 inline Partition_check check_partition(const Triangle_surface& s, const std::vector<std::uint8_t>& label,
@@ -373,34 +460,7 @@ inline Partition_check check_partition(const Triangle_surface& s, const std::vec
     return c;
   }
 
-  // Vertex by vertex: interior, on one border, or a corner of three patches in the cube's order.
-  std::array<std::uint32_t, 8> corners;
-  corners.fill(Triangle_surface::none);
-  std::vector<std::uint8_t> around, changes;
-  for(std::uint32_t v = 0; v < s.points.size(); ++v) {
-    labels_around(s, label, v, around);
-    changes.clear();
-    for(std::size_t i = 0; i < around.size(); ++i)
-      if(around[i] != around[(i + 1) % around.size()]) changes.push_back(around[(i + 1) % around.size()]);
-    std::vector<std::uint8_t> distinct = changes;
-    std::sort(distinct.begin(), distinct.end());
-    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    if(changes.empty() || (changes.size() == 2 && distinct.size() == 2)) continue;
-    if(changes.size() != 3 || distinct.size() != 3) {
-      ++c.bad_vertices;
-      continue;
-    }
-    ++c.corner_vertices;
-    const int corner = corner_of_faces(changes[0], changes[1], changes[2]);
-    const std::array<int, 3> expected = corner_faces(corner);
-    const int first = int(std::find(expected.begin(), expected.end(), changes[0]) - expected.begin());
-    const bool same_order = expected[(first + 1) % 3] == changes[1];
-    if(!same_order || corners[corner] != Triangle_surface::none) {
-      ++c.bad_vertices;
-      continue;
-    }
-    corners[corner] = v;
-  }
+  const std::array<std::uint32_t, 8> corners = partition_corners(s, label, c);
   if(c.bad_vertices > 0 || c.corner_vertices != 8) {
     c.problem = std::to_string(c.corner_vertices) + " vertices where three patches meet (8 are needed), " +
                 std::to_string(c.bad_vertices) + " vertices where four or more meet, a patch is pinched, or the "
@@ -414,22 +474,9 @@ inline Partition_check check_partition(const Triangle_surface& s, const std::vec
   for(int k = 0; k < 12; ++k) {
     const int f = cube[k].face[0], g = cube[k].face[1];
     const std::size_t expected = edges_between[std::min(f, g)][std::max(f, g)];
-    std::vector<std::uint32_t>& path = borders[k];
-    path.push_back(corners[cube[k].corner[0]]);
-    std::uint32_t previous = Triangle_surface::none;
-    while(path.back() != corners[cube[k].corner[1]] && path.size() <= expected + 1) {
-      const std::uint32_t v = path.back(), start = s.out_halfedge[v];
-      std::uint32_t h = start, next = Triangle_surface::none;
-      do {
-        const std::uint8_t a = label[Triangle_surface::face(h)], b = label[Triangle_surface::face(s.opposite[h])];
-        if(((a == f && b == g) || (a == g && b == f)) && s.target(h) != previous) next = s.target(h);
-        h = s.next_around_source(h);
-      } while(h != start && next == Triangle_surface::none);
-      if(next == Triangle_surface::none) break;
-      previous = v;
-      path.push_back(next);
-    }
-    if(expected == 0 || path.back() != corners[cube[k].corner[1]] || path.size() != expected + 1) {
+    const std::uint32_t to = corners[cube[k].corner[1]];
+    borders[k] = border_path(s, label, f, g, corners[cube[k].corner[0]], to, expected);
+    if(expected == 0 || borders[k].back() != to || borders[k].size() != expected + 1) {
       c.problem = "the border between patches " + std::to_string(f) + " and " + std::to_string(g) +
                   " is not one path between their two corners";
       return c;
@@ -491,6 +538,73 @@ inline std::size_t split_dividing_edges(Triangle_surface& s, std::vector<std::ui
   return split;
 }
 
+// The shortest edge path from vertex c0 to c1 through the `inside` vertices, along edges of two
+// triangles of the region: `from[v]` is the halfedge that reaches v (none if unreached).
+template <class InRegion>
+void shortest_path_in_region(const Triangle_surface& s, const InRegion& in_region, const std::vector<char>& inside,
+                             std::uint32_t c0, std::uint32_t c1, std::vector<double>& distance,
+                             std::vector<std::uint32_t>& from)
+{
+  std::fill(distance.begin(), distance.end(), INFINITY);
+  std::fill(from.begin(), from.end(), Triangle_surface::none);
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  distance[c0] = 0;
+  queue.push({0., c0});
+  while(!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if(d > distance[u] || u == c1) continue;
+    const std::uint32_t start = s.out_halfedge[u];
+    std::uint32_t h = start;
+    do {
+      const std::uint32_t w = s.target(h);
+      if((inside[w] || w == c1) && in_region(Triangle_surface::face(h)) &&
+         in_region(Triangle_surface::face(s.opposite[h]))) {
+        const double dw = d + norm(s.points[w] - s.points[u]);
+        if(dw < distance[w]) {
+          distance[w] = dw;
+          from[w] = h;
+          queue.push({dw, w});
+        }
+      }
+      h = s.next_around_source(h);
+    } while(h != start);
+  }
+}
+
+// Floods f's side (`side[t] = f`) of the region of patches f and g from its triangles along f's
+// other borders, without crossing the `cut` halfedges; false if it reaches g's other borders (the
+// cut does not separate the sides).
+template <class InRegion>
+bool flood_side(const Triangle_surface& s, const std::vector<std::uint8_t>& label, const InRegion& in_region,
+                const std::vector<char>& cut, std::uint8_t f, std::uint8_t g, std::vector<std::uint8_t>& side)
+{
+  std::fill(side.begin(), side.end(), 0);
+  std::vector<std::uint32_t> stack;
+  for(std::uint32_t h = 0; h < cut.size(); ++h) {
+    const std::uint32_t t = Triangle_surface::face(h);
+    if(label[t] == f && !in_region(Triangle_surface::face(s.opposite[h])) && !side[t]) {
+      side[t] = f;
+      stack.push_back(t);
+    }
+  }
+  bool crossed = false;
+  while(!stack.empty() && !crossed) {
+    const std::uint32_t t = stack.back();
+    stack.pop_back();
+    for(int i = 0; i < 3; ++i) {
+      const std::uint32_t h = 3 * t + i, n = Triangle_surface::face(s.opposite[h]);
+      if(cut[h] || side[n] || !in_region(n)) continue;
+      for(int j = 0; j < 3; ++j)
+        if(label[n] == g && !in_region(Triangle_surface::face(s.opposite[3 * n + j]))) crossed = true;
+      side[n] = f;
+      stack.push_back(n);
+    }
+  }
+  return !crossed;
+}
+
 // Re-routes each border as the shortest edge path between its two corners through the inside of
 // the union of its two patches, then gives each side of it to the patch whose other borders it
 // touches: the projected cube edges zigzag over the triangles, and a border that turns back on
@@ -499,7 +613,6 @@ inline std::size_t straighten_borders(const Triangle_surface& s, std::vector<std
                                       const std::array<std::vector<std::uint32_t>, 12>& borders)
 {
   const auto& cube = cube_edges();
-  const std::uint32_t none = Triangle_surface::none;
   std::size_t moved = 0;
   std::vector<double> distance(s.points.size());
   std::vector<std::uint32_t> from(s.points.size());
@@ -519,61 +632,11 @@ inline std::size_t straighten_borders(const Triangle_surface& s, std::vector<std
       } while(h != start && all);
       inside[v] = all;
     }
-    // Dijkstra from c0 to c1 through vertices inside the region.
-    std::fill(distance.begin(), distance.end(), INFINITY);
-    std::fill(from.begin(), from.end(), none);
-    using Entry = std::pair<double, std::uint32_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-    distance[c0] = 0;
-    queue.push({0., c0});
-    while(!queue.empty()) {
-      const auto [d, u] = queue.top();
-      queue.pop();
-      if(d > distance[u] || u == c1) continue;
-      const std::uint32_t start = s.out_halfedge[u];
-      std::uint32_t h = start;
-      do {
-        const std::uint32_t w = s.target(h);
-        if((inside[w] || w == c1) && in_region(Triangle_surface::face(h)) &&
-           in_region(Triangle_surface::face(s.opposite[h]))) {
-          const double dw = d + norm(s.points[w] - s.points[u]);
-          if(dw < distance[w]) {
-            distance[w] = dw;
-            from[w] = h;
-            queue.push({dw, w});
-          }
-        }
-        h = s.next_around_source(h);
-      } while(h != start);
-    }
-    if(from[c1] == none) continue;
+    shortest_path_in_region(s, in_region, inside, c0, c1, distance, from);
+    if(from[c1] == Triangle_surface::none) continue;
     std::fill(cut.begin(), cut.end(), 0);
     for(std::uint32_t v = c1; v != c0; v = s.source(from[v])) cut[from[v]] = cut[s.opposite[from[v]]] = 1;
-    // Flood f's side from the region's triangles along f's other borders, without crossing the path.
-    std::fill(side.begin(), side.end(), 0);
-    std::vector<std::uint32_t> stack;
-    for(std::uint32_t h = 0; h < cut.size(); ++h) {
-      const std::uint32_t t = Triangle_surface::face(h);
-      if(label[t] == f && !in_region(Triangle_surface::face(s.opposite[h])) && !side[t]) {
-        side[t] = f;
-        stack.push_back(t);
-      }
-    }
-    bool crossed = false;
-    while(!stack.empty() && !crossed) {
-      const std::uint32_t t = stack.back();
-      stack.pop_back();
-      for(int i = 0; i < 3; ++i) {
-        const std::uint32_t h = 3 * t + i, n = Triangle_surface::face(s.opposite[h]);
-        if(cut[h] || side[n] || !in_region(n)) continue;
-        // Reaching a triangle along g's other borders means the path does not separate the sides.
-        for(int j = 0; j < 3; ++j)
-          if(label[n] == g && !in_region(Triangle_surface::face(s.opposite[3 * n + j]))) crossed = true;
-        side[n] = f;
-        stack.push_back(n);
-      }
-    }
-    if(crossed) continue;
+    if(!flood_side(s, label, in_region, cut, f, g, side)) continue;
     for(std::uint32_t t = 0; t < s.triangles.size(); ++t) {
       if(!in_region(t)) continue;
       const std::uint8_t l = side[t] ? f : g;

@@ -149,6 +149,75 @@ std::vector<std::array<std::uint32_t, 3>> boundary_faces(const TetrahedronRange&
 
 namespace internal {
 
+// The patch ids of the soup's boundary triangles, by sorted vertex triple.
+template <class Point_3>
+std::vector<std::pair<std::array<std::uint32_t, 3>, int>> patches_by_triangle(const Tetrahedron_soup<Point_3>& soup)
+{
+  std::vector<std::pair<std::array<std::uint32_t, 3>, int>> patches;
+  for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
+    std::array<std::uint32_t, 3> key = soup.boundary_triangles[i];
+    std::sort(key.begin(), key.end());
+    patches.emplace_back(key, i < soup.boundary_patches.size() ? soup.boundary_patches[i] : 0);
+  }
+  std::sort(patches.begin(), patches.end());
+  return patches;
+}
+
+// An edge of the boundary, seen from face `face` of an infinite cell.
+template <class Cell_handle>
+struct Infinite_edge_use
+{
+  std::uint32_t a, b;
+  Cell_handle cell;
+  int face;
+};
+
+// An infinite cell on facet f of c, oriented as CGAL's builder does, the facet and its vertices given
+// the patch `id`; the edges of the cell's three faces that hold the infinite vertex go to `edges`.
+template <class Tr, class Vertex_handle, class Cell_handle>
+void add_infinite_cell(Tr& tr, Cell_handle c, int f, const std::array<std::uint32_t, 3>& face_key, int id,
+                       const std::vector<Vertex_handle>& handles, std::vector<Infinite_edge_use<Cell_handle>>& edges)
+{
+  using Patch = typename Tr::Cell::Surface_patch_index;
+  auto& tds = tr.tds();
+  const Cell_handle o = (f == 0 || f == 2)
+                          ? tds.create_cell(tr.infinite_vertex(), c->vertex((f + 2) % 4), c->vertex((f + 1) % 4), c->vertex((f + 3) % 4))
+                          : tds.create_cell(tr.infinite_vertex(), c->vertex((f + 3) % 4), c->vertex((f + 1) % 4), c->vertex((f + 2) % 4));
+  tds.set_adjacency(c, f, o, 0);
+  if(tr.infinite_vertex()->cell() == Cell_handle()) tr.infinite_vertex()->set_cell(o);
+  c->set_surface_patch_index(f, Patch(id));
+  o->set_surface_patch_index(0, Patch(id));
+  for(std::uint32_t x : face_key) {
+    handles[x]->set_dimension(2);
+    handles[x]->set_index(Patch(id));
+  }
+  // Face k of the infinite cell (k = 1, 2, 3) holds the infinite vertex and two finite ones.
+  for(int k = 1; k < 4; ++k) {
+    std::uint32_t e[2];
+    int n = 0;
+    for(int m = 1; m < 4; ++m)
+      if(m != k)
+        for(int q = 0; q < 3; ++q)
+          if(handles[face_key[q]] == o->vertex(m)) e[n++] = face_key[q];
+    edges.push_back({std::min(e[0], e[1]), std::max(e[0], e[1]), o, k});
+  }
+}
+
+// Makes the infinite cells across each boundary edge neighbours; false if an edge is not on exactly
+// two of them (the boundary is not a closed manifold surface).
+template <class Tds, class Cell_handle>
+bool connect_infinite_cells(Tds& tds, std::vector<Infinite_edge_use<Cell_handle>>& edges)
+{
+  std::sort(edges.begin(), edges.end(), [](const auto& x, const auto& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  for(std::size_t i = 0; i < edges.size(); i += 2) {
+    if(i + 1 >= edges.size() || edges[i].a != edges[i + 1].a || edges[i].b != edges[i + 1].b ||
+       (i + 2 < edges.size() && edges[i + 2].a == edges[i].a && edges[i + 2].b == edges[i].b))
+      return false;
+    tds.set_adjacency(edges[i].cell, edges[i].face, edges[i + 1].cell, edges[i + 1].face);
+  }
+  return true;
+}
+
 // `tetrahedron_soup_to_c3t3()` with the sorted face uses of the soup's tetrahedra.
 template <class Point_3, class C3T3>
 bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, const std::vector<Face_use>& uses, C3T3& c3t3,
@@ -157,7 +226,6 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, const std::
   using Tr = typename C3T3::Triangulation;
   using Vertex_handle = typename Tr::Vertex_handle;
   using Cell_handle = typename Tr::Cell_handle;
-  using Patch = typename Tr::Cell::Surface_patch_index;
   c3t3.clear();
   if(soup.points.empty() || soup.tetrahedra.empty()) return false;
   Tr& tr = c3t3.triangulation();
@@ -181,70 +249,29 @@ bool tetrahedron_soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, const std::
       if(handles[x]->cell() == Cell_handle()) handles[x]->set_cell(cells[t]);
   }
 
-  // Faces of the tetrahedra, matched in pairs; the single ones are the boundary.
-  // Patch ids of the boundary triangles, by sorted vertex triple.
-  std::vector<std::pair<std::array<std::uint32_t, 3>, int>> patches;
-  for(std::size_t i = 0; i < soup.boundary_triangles.size(); ++i) {
-    std::array<std::uint32_t, 3> key = soup.boundary_triangles[i];
-    std::sort(key.begin(), key.end());
-    patches.emplace_back(key, i < soup.boundary_patches.size() ? soup.boundary_patches[i] : 0);
-  }
-  std::sort(patches.begin(), patches.end());
-  auto fail = [&] {
-    c3t3.clear();
-    return false;
-  };
-
-  // An infinite cell on each boundary facet, oriented as CGAL's builder does, and the edges of the
-  // boundary to connect the infinite cells with each other.
-  struct Edge_use { std::uint32_t a, b; Cell_handle cell; int face; };
-  std::vector<Edge_use> edges;
+  // Faces of the tetrahedra, matched in pairs; the single ones are the boundary, each given an
+  // infinite cell, and the boundary's edges connect the infinite cells with each other.
+  const auto patches = patches_by_triangle(soup);
+  std::vector<Infinite_edge_use<Cell_handle>> edges;
   for(std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;
     while(j < uses.size() && uses[j].same_face(uses[i])) ++j;
     if(j - i == 2) {
       tds.set_adjacency(cells[uses[i].tet()], uses[i].face(), cells[uses[i + 1].tet()], uses[i + 1].face());
     } else if(j - i == 1) {
-      const Cell_handle c = cells[uses[i].tet()];
-      const int f = uses[i].face();
       const std::array<std::uint32_t, 3> face_key = uses[i].key();
-      const Cell_handle o = (f == 0 || f == 2)
-                              ? tds.create_cell(tr.infinite_vertex(), c->vertex((f + 2) % 4), c->vertex((f + 1) % 4), c->vertex((f + 3) % 4))
-                              : tds.create_cell(tr.infinite_vertex(), c->vertex((f + 3) % 4), c->vertex((f + 1) % 4), c->vertex((f + 2) % 4));
-      tds.set_adjacency(c, f, o, 0);
-      if(tr.infinite_vertex()->cell() == Cell_handle()) tr.infinite_vertex()->set_cell(o);
       const auto patch = std::lower_bound(patches.begin(), patches.end(), std::make_pair(face_key, INT_MIN));
       const int id = patch != patches.end() && patch->first == face_key ? patch->second : 0;
-      c->set_surface_patch_index(f, Patch(id));
-      o->set_surface_patch_index(0, Patch(id));
-      for(std::uint32_t x : face_key) {
-        handles[x]->set_dimension(2);
-        handles[x]->set_index(Patch(id));
-      }
-      const std::uint32_t* key = face_key.data();
-      // Face k of the infinite cell (k = 1, 2, 3) holds the infinite vertex and two finite ones.
-      for(int k = 1; k < 4; ++k) {
-        std::uint32_t e[2];
-        int n = 0;
-        for(int m = 1; m < 4; ++m)
-          if(m != k)
-            for(int q = 0; q < 3; ++q)
-              if(handles[key[q]] == o->vertex(m)) e[n++] = key[q];
-        edges.push_back({std::min(e[0], e[1]), std::max(e[0], e[1]), o, k});
-      }
+      add_infinite_cell(tr, cells[uses[i].tet()], uses[i].face(), face_key, id, handles, edges);
     } else {
-      return fail();
+      c3t3.clear();
+      return false;
     }
     i = j;
   }
-  std::sort(edges.begin(), edges.end(), [](const Edge_use& x, const Edge_use& y) {
-    return x.a != y.a ? x.a < y.a : x.b < y.b;
-  });
-  for(std::size_t i = 0; i < edges.size(); i += 2) {
-    if(i + 1 >= edges.size() || edges[i].a != edges[i + 1].a || edges[i].b != edges[i + 1].b ||
-       (i + 2 < edges.size() && edges[i + 2].a == edges[i].a && edges[i + 2].b == edges[i].b))
-      return fail(); // the boundary is not a closed manifold surface
-    tds.set_adjacency(edges[i].cell, edges[i].face, edges[i + 1].cell, edges[i + 1].face);
+  if(!connect_infinite_cells(tds, edges)) {
+    c3t3.clear();
+    return false;
   }
   c3t3.rescan_after_load_of_triangulation();
   if(vertex_handles) vertex_handles->swap(handles);

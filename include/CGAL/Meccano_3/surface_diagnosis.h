@@ -208,6 +208,123 @@ inline void set_topology(const Polygon_soup_topology& t, Surface_diagnosis& d)
   d.components = t.components;
 }
 
+// The checks before any repair: something to read, finite coordinates, existing points.
+template <class Point, class Polygon>
+bool refuse_unreadable_soup(const std::vector<Point>& points, const std::vector<Polygon>& polygons,
+                            Surface_diagnosis& d)
+{
+  if(points.empty() || polygons.empty()) {
+    d.status = Error_code::EMPTY_INPUT;
+    d.message = "refused (empty_input): " + std::to_string(points.size()) + " points and " +
+                std::to_string(polygons.size()) + " faces";
+    return true;
+  }
+  for(const Point& p : points)
+    if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
+       !std::isfinite(CGAL::to_double(p.z()))) {
+      d.status = Error_code::UNREADABLE_INPUT;
+      d.message = "refused (unreadable_input): a point has a coordinate that is not a finite number";
+      return true;
+    }
+  // Readers do not all check the indices (OBJ's are 1-based, 0 becomes -1).
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(const auto v : polygons[f])
+      if(!(static_cast<std::size_t>(v) < points.size())) {
+        d.status = Error_code::UNREADABLE_INPUT;
+        d.message = "refused (unreadable_input): face " + std::to_string(f) + " refers to point " +
+                    std::to_string(static_cast<long long>(v)) + ", which does not exist (" +
+                    std::to_string(points.size()) + " points, numbered from 0)";
+        return true;
+      }
+  return false;
+}
+
+// Coincident points are merged only where that stitches borders (STL repeats every vertex) without
+// pinching the surface: two distinct vertices at one place on a closed surface are a
+// self-intersection, which the geometric check reports as such.
+template <class Point, class Polygon>
+void merge_points_that_stitch_borders(std::vector<Point>& points, std::vector<Polygon>& polygons,
+                                      std::vector<Polygon_edge_use>& uses, Surface_diagnosis& d)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if(d.border_edges == 0) return;
+  std::vector<Point> merged_points = points;
+  std::vector<Polygon> merged_polygons = polygons;
+  const std::size_t merged = PMP::merge_duplicate_points_in_polygon_soup(merged_points, merged_polygons);
+  Surface_diagnosis m = d;
+  std::vector<Polygon_edge_use> merged_uses;
+  if(merged > 0) {
+    // Merging can collapse a polygon's vertices (a face with two corners at one place).
+    m.degenerate_faces += drop_degenerate_polygons(merged_polygons);
+    m.isolated_points += PMP::remove_isolated_points_in_polygon_soup(merged_points, merged_polygons);
+    merged_uses = sorted_edge_uses(merged_polygons);
+    set_topology(polygon_soup_topology(merged_points.size(), merged_polygons, merged_uses), m);
+  }
+  const bool pure_soup = d.border_edges == d.edges;
+  if(merged > 0 && !merged_polygons.empty() && m.border_edges < d.border_edges &&
+     (pure_soup || m.non_manifold_edges + m.non_manifold_vertices <=
+                     d.non_manifold_edges + d.non_manifold_vertices)) {
+    d = m;
+    d.merged_points = merged;
+    d.notes.push_back("merged " + std::to_string(merged) + " duplicate points");
+    points.swap(merged_points);
+    polygons.swap(merged_polygons);
+    uses.swap(merged_uses);
+  }
+}
+
+// Orients a manifold soup consistently and counts the polygons to triangulate; false when it is not
+// orientable or a polygon is not simple (`d` then says why).
+template <class Point, class Polygon>
+bool orient_polygon_soup(const std::vector<Point>& points, std::vector<Polygon>& polygons,
+                         const std::vector<Polygon_edge_use>& uses, Surface_diagnosis& d)
+{
+  const std::vector<Polygon> as_read = polygons;
+  d.orientable = orient_manifold_polygon_soup(polygons, uses);
+  if(!d.orientable) return false;
+  for(std::size_t i = 0; i < polygons.size(); ++i)
+    if(polygons[i] != as_read[i]) ++d.reoriented_polygons;
+  if(d.reoriented_polygons > 0)
+    d.notes.push_back("flipped " + std::to_string(d.reoriented_polygons) + " faces to agree with their neighbours");
+  for(const Polygon& polygon : polygons) {
+    if(polygon.size() > 3) ++d.triangulated_polygons;
+    if(polygon.size() > 4 && !is_simple_in_its_plane(points, polygon)) ++d.non_simple_polygons;
+  }
+  return d.non_simple_polygons == 0;
+}
+
+// The counts of the triangle mesh made from the soup: borders, genus, degenerate faces, self-intersections.
+template <class TriangleMesh>
+void count_triangle_mesh(const TriangleMesh& mesh, Surface_diagnosis& d)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  d.vertices = num_vertices(mesh);
+  d.edges = num_edges(mesh);
+  d.faces = num_faces(mesh);
+  d.border_edges = 0;
+  for(auto h : halfedges(mesh))
+    if(is_border(h, mesh)) ++d.border_edges;
+  std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor> cycles;
+  PMP::extract_boundary_cycles(mesh, std::back_inserter(cycles));
+  d.border_cycles = cycles.size();
+  // Euler: the sum over components of (2 - 2g - b) is V - E + F.
+  const long long chi = static_cast<long long>(d.vertices) - static_cast<long long>(d.edges) +
+                        static_cast<long long>(d.faces);
+  d.genus = static_cast<int>((2 * static_cast<long long>(d.components) - chi -
+                              static_cast<long long>(d.border_cycles)) / 2);
+
+  for(auto f : faces(mesh))
+    if(PMP::is_degenerate_triangle_face(f, mesh)) ++d.degenerate_faces;
+
+  // CGAL reports each degenerate face as a pair (f, f): those are counted above, not here.
+  std::vector<std::pair<typename boost::graph_traits<TriangleMesh>::face_descriptor,
+                        typename boost::graph_traits<TriangleMesh>::face_descriptor>> pairs;
+  PMP::self_intersections<CGAL::Parallel_if_available_tag>(faces(mesh), mesh, std::back_inserter(pairs));
+  d.self_intersecting_pairs = static_cast<std::size_t>(
+    std::count_if(pairs.begin(), pairs.end(), [](const auto& p) { return p.first != p.second; }));
+  d.self_intersections_checked = true;
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeccano3Mesh
@@ -224,30 +341,7 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
   clear(out);
   d.input_points = points.size();
   d.input_polygons = polygons.size();
-  if(points.empty() || polygons.empty()) {
-    d.status = Error_code::EMPTY_INPUT;
-    d.message = "refused (empty_input): " + std::to_string(points.size()) + " points and " +
-                std::to_string(polygons.size()) + " faces";
-    return d;
-  }
-  for(const Point& p : points)
-    if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
-       !std::isfinite(CGAL::to_double(p.z()))) {
-      d.status = Error_code::UNREADABLE_INPUT;
-      d.message = "refused (unreadable_input): a point has a coordinate that is not a finite number";
-      return d;
-    }
-
-  // Readers do not all check the indices (OBJ's are 1-based, 0 becomes -1).
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    for(const auto v : polygons[f])
-      if(!(static_cast<std::size_t>(v) < points.size())) {
-        d.status = Error_code::UNREADABLE_INPUT;
-        d.message = "refused (unreadable_input): face " + std::to_string(f) + " refers to point " +
-                    std::to_string(static_cast<long long>(v)) + ", which does not exist (" +
-                    std::to_string(points.size()) + " points, numbered from 0)";
-        return d;
-      }
+  if(internal::refuse_unreadable_soup(points, polygons, d)) return d;
 
   d.degenerate_faces += internal::drop_degenerate_polygons(polygons);
   d.isolated_points = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
@@ -262,56 +356,9 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
   // The sorted edge uses serve the topology and, later, the orientation.
   std::vector<internal::Polygon_edge_use> uses = internal::sorted_edge_uses(polygons);
   internal::set_topology(internal::polygon_soup_topology(points.size(), polygons, uses), d);
-  // Coincident points are merged only where that stitches borders (STL repeats every vertex) without
-  // pinching the surface: two distinct vertices at one place on a closed surface are a
-  // self-intersection, which the geometric check reports as such.
-  if(d.border_edges > 0) {
-    std::vector<Point> merged_points = points;
-    std::vector<Polygon> merged_polygons = polygons;
-    const std::size_t merged = PMP::merge_duplicate_points_in_polygon_soup(merged_points, merged_polygons);
-    Surface_diagnosis m = d;
-    std::vector<internal::Polygon_edge_use> merged_uses;
-    if(merged > 0) {
-      // Merging can collapse a polygon's vertices (a face with two corners at one place).
-      m.degenerate_faces += internal::drop_degenerate_polygons(merged_polygons);
-      m.isolated_points += PMP::remove_isolated_points_in_polygon_soup(merged_points, merged_polygons);
-      merged_uses = internal::sorted_edge_uses(merged_polygons);
-      internal::set_topology(internal::polygon_soup_topology(merged_points.size(), merged_polygons, merged_uses), m);
-    }
-    const bool pure_soup = d.border_edges == d.edges;
-    if(merged > 0 && !merged_polygons.empty() && m.border_edges < d.border_edges &&
-       (pure_soup || m.non_manifold_edges + m.non_manifold_vertices <=
-                       d.non_manifold_edges + d.non_manifold_vertices)) {
-      d = m;
-      d.merged_points = merged;
-      d.notes.push_back("merged " + std::to_string(merged) + " duplicate points");
-      points.swap(merged_points);
-      polygons.swap(merged_polygons);
-      uses.swap(merged_uses);
-    }
-  }
+  internal::merge_points_that_stitch_borders(points, polygons, uses, d);
   d.vertices = points.size();
-  if(d.non_manifold_edges > 0 || d.non_manifold_vertices > 0) {
-    internal::describe_diagnosis(d);
-    return d;
-  }
-
-  const std::vector<Polygon> as_read = polygons;
-  d.orientable = internal::orient_manifold_polygon_soup(polygons, uses);
-  if(!d.orientable) {
-    internal::describe_diagnosis(d);
-    return d;
-  }
-  for(std::size_t i = 0; i < polygons.size(); ++i)
-    if(polygons[i] != as_read[i]) ++d.reoriented_polygons;
-  if(d.reoriented_polygons > 0)
-    d.notes.push_back("flipped " + std::to_string(d.reoriented_polygons) +
-                      " faces to agree with their neighbours");
-  for(const Polygon& polygon : polygons) {
-    if(polygon.size() > 3) ++d.triangulated_polygons;
-    if(polygon.size() > 4 && !internal::is_simple_in_its_plane(points, polygon)) ++d.non_simple_polygons;
-  }
-  if(d.non_simple_polygons > 0) {
+  if(d.non_manifold_edges > 0 || d.non_manifold_vertices > 0 || !internal::orient_polygon_soup(points, polygons, uses, d)) {
     internal::describe_diagnosis(d);
     return d;
   }
@@ -321,33 +368,7 @@ Surface_diagnosis diagnose_polygon_soup(std::vector<Point> points, std::vector<P
     PMP::triangulate_faces(out);
     d.notes.push_back("triangulated " + std::to_string(d.triangulated_polygons) + " polygons");
   }
-
-  d.vertices = num_vertices(out);
-  d.edges = num_edges(out);
-  d.faces = num_faces(out);
-  d.border_edges = 0;
-  for(auto h : halfedges(out))
-    if(is_border(h, out)) ++d.border_edges;
-  std::vector<typename boost::graph_traits<TriangleMesh>::halfedge_descriptor> cycles;
-  PMP::extract_boundary_cycles(out, std::back_inserter(cycles));
-  d.border_cycles = cycles.size();
-  // Euler: the sum over components of (2 - 2g - b) is V - E + F.
-  const long long chi = static_cast<long long>(d.vertices) - static_cast<long long>(d.edges) +
-                        static_cast<long long>(d.faces);
-  d.genus = static_cast<int>((2 * static_cast<long long>(d.components) - chi -
-                              static_cast<long long>(d.border_cycles)) / 2);
-
-  for(auto f : faces(out))
-    if(PMP::is_degenerate_triangle_face(f, out)) ++d.degenerate_faces;
-
-  // CGAL reports each degenerate face as a pair (f, f): those are counted above, not here.
-  std::vector<std::pair<typename boost::graph_traits<TriangleMesh>::face_descriptor,
-                        typename boost::graph_traits<TriangleMesh>::face_descriptor>> pairs;
-  PMP::self_intersections<CGAL::Parallel_if_available_tag>(faces(out), out, std::back_inserter(pairs));
-  d.self_intersecting_pairs = static_cast<std::size_t>(
-    std::count_if(pairs.begin(), pairs.end(), [](const auto& p) { return p.first != p.second; }));
-  d.self_intersections_checked = true;
-
+  internal::count_triangle_mesh(out, d);
   internal::describe_diagnosis(d);
   if(d.accepted()) {
     if(!PMP::is_outward_oriented(out)) {

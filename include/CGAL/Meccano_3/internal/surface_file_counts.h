@@ -163,86 +163,79 @@ inline bool off_line_fits(const std::vector<double>& numbers, double needed, boo
   return true;
 }
 
-// OFF, after its keyword (`prefix` is what comes before "OFF": ST, C, N, 4, n) and the rest of its
-// line, `rest_of_line`.
-inline bool off_counts_fit(std::istream& in, const std::string& prefix, const std::string& rest_of_line,
-                           std::uintmax_t bytes, std::string& why)
+// The words after an OFF keyword, as CGAL's reader takes them: on the keyword's line, then on the
+// next ones, comments skipped. `from_line` tells where the last one came from.
+class Off_words
 {
-  // The words after the keyword, as CGAL's reader takes them: on the keyword's line, then on the
-  // next ones, comments skipped. `from_line` tells where the last one came from.
-  std::istringstream line(rest_of_line);
-  bool from_line = true;
-  auto next = [&](std::string& token) {
+public:
+  Off_words(std::istream& in, const std::string& rest_of_line) : in_(in), line_(rest_of_line) {}
+  bool next(std::string& token)
+  {
     for(;;) {
-      if(from_line && !(line >> token)) from_line = false;
-      if(!from_line && !(in >> token)) return false;
+      if(from_line && !(line_ >> token)) from_line = false;
+      if(!from_line && !(in_ >> token)) return false;
       if(token[0] != '#') return true;
-      if(from_line) line.setstate(std::ios::eofbit);
-      else std::getline(in, token);
+      if(from_line) line_.setstate(std::ios::eofbit);
+      else std::getline(in_, token);
     }
-  };
-  std::string token;
-  if(!next(token)) return true;
-  // A word that does not start with a digit is a keyword to the reader, up to its first character
-  // that is neither a letter nor a digit ("BINARY\x10..." is BINARY); any other than BINARY fails.
-  const std::size_t keyword_end = std::size_t(
-    std::find_if(token.begin(), token.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }) - token.begin());
-  if(keyword_end == 6 && token.compare(0, 6, "BINARY") == 0) {
-    // Big-endian: the counts, then per point (3 + w) floats, as many for its normal, (2 + w) for its
-    // texture coordinates, then per face its count and its indices (CGAL's reader reads no colours).
-    if(!from_line) std::getline(in, token);
-    if(prefix.find('n') != std::string::npos) return true; // not read by CGAL: it says so
-    const int w = prefix.find('4') != std::string::npos;
-    const int floats = (3 + w) * (prefix.find('N') != std::string::npos ? 2 : 1) +
-                       (prefix.compare(0, 2, "ST") == 0 ? 2 + w : 0);
-    auto int32 = [&](double& value) { return read_integer(in, 4, true, true, value); };
-    double points = 0, faces = 0, edges = 0;
-    if(!int32(points) || !int32(faces) || !int32(edges)) return true; // the reader finds the file short
-    if(points < 0 || faces < 0) {
-      why = "its header announces " + count_text(points) + " points, " + count_text(faces) + " faces";
-      return false;
-    }
-    if(!elements_fit({{"points", points}, {"faces", faces}}, {floats, 1}, 4., bytes, why)) return false;
-    in.ignore(std::streamsize(points) * floats * 4);
-    // The bytes left counted from one position, as for text below.
-    const std::streamoff faces_at = in.tellg();
-    double at = double(faces_at);
-    for(double f = 0; f < faces; ++f) {
-      double n = 0;
-      if(!int32(n)) return true;
-      at += 4;
-      const double left = faces_at < 0 ? bytes_left(in, bytes) : double(bytes) - at;
-      if(!length_fits(n, 4., left)) return refuse_length("face " + count_text(f), n, left, why);
-      in.ignore(std::streamsize(n) * 4);
-      at += n * 4;
-    }
-    return true;
   }
-  // Text: the counts, read as the reader's `in >> int` reads them (a word may hold two: "1000+4 0"
-  // is 1000 points and 4 faces), each element taking at least a digit and a separator per number.
-  std::vector<double> counts;
-  for(std::size_t at = 0; counts.size() < 2;) {
-    if(at == token.size()) {
-      if(!next(token)) return true;
-      at = 0;
-    }
-    double n = 0;
-    if(!read_int(token, at, n) || n < 0) return true; // not counts: the reader says what is wrong
-    counts.push_back(n);
-  }
-  if(!elements_fit({{"points", counts[0]}, {"faces", counts[1]}}, {3, 4}, 2., bytes, why)) return false;
-  // Each face's own count too: after the rest of the counts' line and a line per point, a face's
-  // count cannot exceed half the bytes left.
-  std::string text;
-  if(!from_line) std::getline(in, text);
+  bool from_line = true;
+
+private:
+  std::istream& in_;
+  std::istringstream line_;
+};
+
+// The numbers of a point of an OFF file whose keyword has `prefix`: 3 (4 with a 4), twice with an N,
+// and 2 (3 with a 4) more with ST.
+inline int off_point_numbers(const std::string& prefix)
+{
   const int w = prefix.find('4') != std::string::npos;
+  return (3 + w) * (prefix.find('N') != std::string::npos ? 2 : 1) + (prefix.compare(0, 2, "ST") == 0 ? 2 + w : 0);
+}
+
+// Binary OFF, after its BINARY word: big-endian, the counts, then per point its floats, then per face
+// its count and its indices (CGAL's reader reads no colours).
+inline bool binary_off_counts_fit(std::istream& in, const std::string& prefix, std::uintmax_t bytes, std::string& why)
+{
+  if(prefix.find('n') != std::string::npos) return true; // not read by CGAL: it says so
+  const int floats = off_point_numbers(prefix);
+  auto int32 = [&](double& value) { return read_integer(in, 4, true, true, value); };
+  double points = 0, faces = 0, edges = 0;
+  if(!int32(points) || !int32(faces) || !int32(edges)) return true; // the reader finds the file short
+  if(points < 0 || faces < 0) {
+    why = "its header announces " + count_text(points) + " points, " + count_text(faces) + " faces";
+    return false;
+  }
+  if(!elements_fit({{"points", points}, {"faces", faces}}, {floats, 1}, 4., bytes, why)) return false;
+  in.ignore(std::streamsize(points) * floats * 4);
+  // The bytes left counted from one position, as for text.
+  const std::streamoff faces_at = in.tellg();
+  double at = double(faces_at);
+  for(double f = 0; f < faces; ++f) {
+    double n = 0;
+    if(!int32(n)) return true;
+    at += 4;
+    const double left = faces_at < 0 ? bytes_left(in, bytes) : double(bytes) - at;
+    if(!length_fits(n, 4., left)) return refuse_length("face " + count_text(f), n, left, why);
+    in.ignore(std::streamsize(n) * 4);
+    at += n * 4;
+  }
+  return true;
+}
+
+// Text OFF's points and faces, after the rest of the counts' line: each point's line needs its
+// numbers, and a face's count cannot exceed half the bytes left.
+inline bool text_off_lines_fit(std::istream& in, const std::string& prefix, double points, double faces,
+                               std::uintmax_t bytes, std::string& why)
+{
+  std::string text;
   const bool colours = prefix.find('C') != std::string::npos;
-  const double needed = (3 + w) * (prefix.find('N') != std::string::npos ? 2 : 1) +
-                        (prefix.compare(0, 2, "ST") == 0 ? 2 + w : 0);
+  const double needed = off_point_numbers(prefix);
   const bool dimensioned = prefix.find('n') != std::string::npos; // not read by CGAL: it says so
   double point_colours = -1, face_colours = -1;
   std::vector<double> numbers;
-  for(double k = 0; k < counts[0] && std::getline(in, text);)
+  for(double k = 0; k < points && std::getline(in, text);)
     if(text.find_first_not_of(" \t\r") != std::string::npos && text[text.find_first_not_of(" \t\r")] != '#') {
       if(!dimensioned) {
         off_line_numbers(text, numbers);
@@ -254,7 +247,7 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
   // system call); a stream that cannot tell its position leaves each line only its own length.
   const std::streamoff faces_at = in.tellg();
   double at = double(faces_at);
-  for(double f = 0; f < counts[1] && std::getline(in, text);) {
+  for(double f = 0; f < faces && std::getline(in, text);) {
     const double left = faces_at < 0 ? double(text.size()) : double(bytes) - at;
     at += double(text.size()) + 1;
     off_line_numbers(text, numbers);
@@ -268,6 +261,39 @@ inline bool off_counts_fit(std::istream& in, const std::string& prefix, const st
     ++f;
   }
   return true;
+}
+
+// OFF, after its keyword (`prefix` is what comes before "OFF": ST, C, N, 4, n) and the rest of its
+// line, `rest_of_line`.
+inline bool off_counts_fit(std::istream& in, const std::string& prefix, const std::string& rest_of_line,
+                           std::uintmax_t bytes, std::string& why)
+{
+  Off_words words(in, rest_of_line);
+  std::string token;
+  if(!words.next(token)) return true;
+  // A word that does not start with a digit is a keyword to the reader, up to its first character
+  // that is neither a letter nor a digit ("BINARY\x10..." is BINARY); any other than BINARY fails.
+  const std::size_t keyword_end = std::size_t(
+    std::find_if(token.begin(), token.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }) - token.begin());
+  if(keyword_end == 6 && token.compare(0, 6, "BINARY") == 0) {
+    if(!words.from_line) std::getline(in, token);
+    return binary_off_counts_fit(in, prefix, bytes, why);
+  }
+  // Text: the counts, read as the reader's `in >> int` reads them (a word may hold two: "1000+4 0"
+  // is 1000 points and 4 faces), each element taking at least a digit and a separator per number.
+  std::vector<double> counts;
+  for(std::size_t at = 0; counts.size() < 2;) {
+    if(at == token.size()) {
+      if(!words.next(token)) return true;
+      at = 0;
+    }
+    double n = 0;
+    if(!read_int(token, at, n) || n < 0) return true; // not counts: the reader says what is wrong
+    counts.push_back(n);
+  }
+  if(!elements_fit({{"points", counts[0]}, {"faces", counts[1]}}, {3, 4}, 2., bytes, why)) return false;
+  if(!words.from_line) std::getline(in, token);
+  return text_off_lines_fit(in, prefix, counts[0], counts[1], bytes, why);
 }
 
 // A PLY header: each element's name, count and properties.
