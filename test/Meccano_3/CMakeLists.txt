@@ -195,6 +195,13 @@ else()
   message(NOTICE "python3-gmsh or python3-meshio not found: the mesh files are not read back by Gmsh and meshio")
 endif()
 
+# The package's headers keep their functions short (at most 80 lines, lambdas included).
+if(MECCANO_DEBIAN_PYTHON3)
+  add_test(NAME include_functions_at_most_80_lines
+           COMMAND ${MECCANO_DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/benchmark/Meccano_3/longest_functions.py
+                   ${PROJECT_SOURCE_DIR}/include --limit 80)
+endif()
+
 # The examples run (on CGAL's data set, extracted into the build tree).
 foreach(example mesh_a_file named_parameters volume_parameterization untangle_a_mesh adaptive_refinement)
   add_test(NAME example_${example} COMMAND ${example} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
