@@ -59,11 +59,17 @@ public:
     for(const Cell& c : cells_)
       for(int x : c)
         if(x < -(1 << 30) || x > (1 << 30)) throw std::out_of_range("Polycube: a cell coordinate beyond 2^30");
-    std::sort(cells_.begin(), cells_.end(), by_z_y_x);
+    if(!std::is_sorted(cells_.begin(), cells_.end(), by_z_y_x)) std::sort(cells_.begin(), cells_.end(), by_z_y_x);
     cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
-    for(const Cell& c : cells_)
+    std::vector<std::uint8_t> open(cells_.size(), 0); // bit id - 1: no cell across face id
+    for(int id = 1; id <= 6; ++id) {
+      const std::vector<std::size_t> across = neighbors_across(cube_face(id));
+      for(std::size_t c = 0; c < cells_.size(); ++c)
+        if(across[c] == cells_.size()) open[c] |= std::uint8_t(1u << (id - 1));
+    }
+    for(std::size_t c = 0; c < cells_.size(); ++c)
       for(int id = 1; id <= 6; ++id)
-        if(!contains(neighbor(c, cube_face(id)))) boundary_.push_back({c, cube_face(id)});
+        if(open[c] >> (id - 1) & 1) boundary_.push_back({cells_[c], cube_face(id)});
   }
 
   /// The block of `n[0]` x `n[1]` x `n[2]` cells from the origin: the box meccano.
@@ -96,11 +102,11 @@ public:
     r.boundary_squares = boundary_.size();
     if(cells_.empty()) return r;
     internal::Disjoint_sets cell_sets(cells_.size());
-    for(std::uint32_t c = 0; c < cells_.size(); ++c)
-      for(int id : {1, 3, 5}) {
-        const auto n = std::lower_bound(cells_.begin(), cells_.end(), neighbor(cells_[c], cube_face(id)), by_z_y_x);
-        if(n != cells_.end() && *n == neighbor(cells_[c], cube_face(id))) cell_sets.unite(c, std::uint32_t(n - cells_.begin()));
-      }
+    for(int id : {1, 3, 5}) {
+      const std::vector<std::size_t> across = neighbors_across(cube_face(id));
+      for(std::uint32_t c = 0; c < cells_.size(); ++c)
+        if(across[c] != cells_.size()) cell_sets.unite(c, std::uint32_t(across[c]));
+    }
     for(std::uint32_t c = 0; c < cells_.size(); ++c) r.components += cell_sets.find(c) == c;
     // The boundary's edges (a grid point and an axis) and vertices, each with the squares at it.
     std::vector<std::pair<std::array<int, 4>, std::uint32_t>> edges;
@@ -187,6 +193,20 @@ public:
   static std::pair<int, int> in_plane_axes(int axis) { return {axis == 0 ? 1 : 0, axis == 2 ? 1 : 2}; }
 
 private:
+
+  // For each cell, the index of its neighbour across `f` (the number of cells if there is none): the
+  // neighbours of cells in z, y, x order come in that order too, so one merge finds them all.
+  std::vector<std::size_t> neighbors_across(Cube_face f) const
+  {
+    std::vector<std::size_t> index(cells_.size(), cells_.size());
+    std::size_t j = 0;
+    for(std::size_t c = 0; c < cells_.size(); ++c) {
+      const Cell n = neighbor(cells_[c], f);
+      while(j < cells_.size() && by_z_y_x(cells_[j], n)) ++j;
+      if(j < cells_.size() && cells_[j] == n) index[c] = j;
+    }
+    return index;
+  }
 
   // The four edges of a boundary square, each as its lower end and its axis.
   static std::array<std::pair<Cell, int>, 4> square_edges(const Square& s)

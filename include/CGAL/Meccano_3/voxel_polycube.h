@@ -124,6 +124,67 @@ private:
   std::vector<std::uint8_t> full_;
 };
 
+// Marks the cells of `grid` (n cells along each axis from `origin`, of edge `h`) whose centre is
+// inside the solid bounded by `tm`, row by row along x: the crossings of the row's line with the
+// surface, sorted, tell each centre's side by their parity. A row whose line meets the surface other
+// than across the inside of triangles (on an edge or a vertex, or in a triangle's plane), and a
+// centre within rounding of a crossing, are decided by `inside` (a ray of its own per point), so that
+// the result is that of `inside` for every cell, in a line query per row instead of a ray per cell.
+template <class TriangleMesh, class Tree, class Side>
+std::size_t mark_inside_cells(const TriangleMesh& tm, const Tree& tree, const Side& inside,
+                              const std::array<double, 3>& origin, double h, const std::array<int, 3>& n,
+                              Cell_grid& grid)
+{
+  using Point = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using Point_2 = typename K::Point_2;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  const auto vpm = get(CGAL::vertex_point, tm);
+  const double rounding = 1e-9 * h;
+  std::vector<face_descriptor> hit;
+  std::vector<double> crossings;
+  std::size_t count = 0;
+  for(int k = 0; k < n[2]; ++k)
+    for(int j = 0; j < n[1]; ++j) {
+      const double y = origin[1] + (j + 0.5) * h, z = origin[2] + (k + 0.5) * h;
+      hit.clear();
+      tree.all_intersected_primitives(typename K::Line_3(Point(origin[0], y, z), typename K::Vector_3(1, 0, 0)),
+                                      std::back_inserter(hit));
+      crossings.clear();
+      bool clean = true;
+      const Point_2 at(y, z);
+      for(face_descriptor f : hit) {
+        const auto h0 = halfedge(f, tm);
+        const Point p[3] = {get(vpm, source(h0, tm)), get(vpm, target(h0, tm)), get(vpm, target(next(h0, tm), tm))};
+        const Point_2 q[3] = {{p[0].y(), p[0].z()}, {p[1].y(), p[1].z()}, {p[2].y(), p[2].z()}};
+        const CGAL::Orientation whole = CGAL::orientation(q[0], q[1], q[2]);
+        double w[3], sum = 0;
+        for(int i = 0; i < 3 && clean; ++i) {
+          clean = CGAL::orientation(q[(i + 1) % 3], q[(i + 2) % 3], at) == whole && whole != CGAL::COLLINEAR;
+          w[i] = (q[(i + 2) % 3].x() - q[(i + 1) % 3].x()) * (z - q[(i + 1) % 3].y()) -
+                 (q[(i + 2) % 3].y() - q[(i + 1) % 3].y()) * (y - q[(i + 1) % 3].x());
+          sum += w[i];
+        }
+        if(!clean) break;
+        crossings.push_back((w[0] * p[0].x() + w[1] * p[1].x() + w[2] * p[2].x()) / sum);
+      }
+      clean = clean && crossings.size() % 2 == 0;
+      std::sort(crossings.begin(), crossings.end());
+      std::size_t before = 0; // crossings left of the centre
+      for(int i = 0; i < n[0]; ++i) {
+        const Point centre(origin[0] + (i + 0.5) * h, y, z);
+        const double x = centre.x();
+        while(before < crossings.size() && crossings[before] < x - rounding) ++before;
+        const bool near = before < crossings.size() && crossings[before] <= x + rounding;
+        const bool in = clean && !near ? before % 2 == 1 : inside(centre) == CGAL::ON_BOUNDED_SIDE;
+        const std::size_t index = grid.index({i, j, k});
+        grid.set(index, in);
+        count += in;
+      }
+    }
+  return count;
+}
+
 } // namespace internal
 
 /// \ingroup PkgMeccano3Stages
@@ -165,15 +226,7 @@ Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, i
       report.origin[a] = 0.5 * (box.min(a) + box.max(a)) - 0.5 * cells[a] * report.cell_size;
     }
     internal::Cell_grid grid(cells);
-    report.inside_cells = 0;
-    for(std::size_t i = 0; i < grid.size(); ++i) {
-      const Polycube::Cell c = grid.cell(i);
-      const Point centre(report.origin[0] + (c[0] + 0.5) * report.cell_size, report.origin[1] + (c[1] + 0.5) * report.cell_size,
-                         report.origin[2] + (c[2] + 0.5) * report.cell_size);
-      const bool in = inside(centre) == CGAL::ON_BOUNDED_SIDE;
-      grid.set(i, in);
-      report.inside_cells += in;
-    }
+    report.inside_cells = internal::mark_inside_cells(tm, tree, inside, report.origin, report.cell_size, cells, grid);
     report.removed_cells = grid.keep_largest_piece();
     report.added_cells = 0;
     // Each round fills cells next to the polycube; a round limit keeps them within the block.
