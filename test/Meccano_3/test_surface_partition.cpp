@@ -385,6 +385,42 @@ TEST(SurfacePartition, ChecksRefuseIncompatibleLabels)
 
 // The polycube of generated solids of genus 0 to 3: valid, of the solid's genus, its cells those
 // inside less those cut off plus those added, and its Kuhn mesh conforming.
+// The cells inside, found row by row, are those Side_of_triangle_mesh finds cell by cell: on a
+// turned torus (every row crosses the surface inside triangles) and on a box whose faces hold rows,
+// whose triangles' edges and vertices rows pass through, and whose faces hold cell centres (on the
+// boundary: outside).
+TEST(VoxelPolycube, InsideCellsRowByRowAsCellByCell)
+{
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+  auto compare = [](const std::string& name, const Mesh& surface, const std::array<double, 3>& origin, double h,
+                    const std::array<int, 3>& n) {
+    Tree tree(faces(surface).first, faces(surface).second, surface);
+    const CGAL::Side_of_triangle_mesh<Mesh, K> inside(tree);
+    M3::internal::Cell_grid grid(n);
+    const std::size_t count = M3::internal::mark_inside_cells(surface, tree, inside, origin, h, n, grid);
+    std::size_t expected = 0, differing = 0;
+    for(std::size_t i = 0; i < grid.size(); ++i) {
+      const M3::Polycube::Cell c = grid.cell(i);
+      const Point centre(origin[0] + (c[0] + 0.5) * h, origin[1] + (c[1] + 0.5) * h, origin[2] + (c[2] + 0.5) * h);
+      const bool in = inside(centre) == CGAL::ON_BOUNDED_SIDE;
+      expected += in;
+      differing += in != grid.full(i);
+    }
+    EXPECT_EQ(differing, 0u) << name;
+    EXPECT_EQ(count, expected) << name;
+    return count;
+  };
+  const Mesh torus_surface = surface_of(turned(torus(2., 0.5, 64, 24), {1., 2., 3.}, 0.7));
+  EXPECT_GT(compare("turned torus", torus_surface, {-3., -3., -3.}, 0.1, {60, 60, 60}), 5000u);
+  const Mesh box_surface = surface_of(box_between(Point(0, 0, 0), Point(2, 2, 2)));
+  // Centres at -1.2, -0.6, 0, 0.6, ...: rows in the planes y = 0 and z = 0, centres on the face x = 0;
+  // inside, the 3 x 3 x 3 centres at 0.6, 1.2 and 1.8.
+  EXPECT_EQ(compare("box, rows on its faces", box_surface, {-1.5, -1.5, -1.5}, 0.6, {8, 8, 8}), 27u);
+  // Centres at -1.25, -0.75, ...: every row meets the faces x = 0 and x = 2 on a diagonal of their
+  // triangles; inside, the 4 x 4 x 4 centres at 0.25 to 1.75.
+  EXPECT_EQ(compare("box, rows on its edges", box_surface, {-1.5, -1.5, -1.5}, 0.5, {9, 9, 9}), 64u);
+}
+
 TEST(VoxelPolycube, GeneratedSolidsOfAnyGenus)
 {
   const double pi = 3.14159265358979323846;
