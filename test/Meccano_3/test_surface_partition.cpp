@@ -410,7 +410,7 @@ TEST(VoxelPolycube, InsideCellsRowByRowAsCellByCell)
     EXPECT_EQ(count, expected) << name;
     return count;
   };
-  const Mesh torus_surface = surface_of(turned(torus(2., 0.5, 64, 24), {1., 2., 3.}, 0.7));
+  const Mesh torus_surface = surface_of(turned(torus(2., 0.5, 64, 24), {0., 0.6, 0.8}, 0.7));
   EXPECT_GT(compare("turned torus", torus_surface, {-3., -3., -3.}, 0.1, {60, 60, 60}), 5000u);
   const Mesh box_surface = surface_of(box_between(Point(0, 0, 0), Point(2, 2, 2)));
   // Centres at -1.2, -0.6, 0, 0.6, ...: rows in the planes y = 0 and z = 0, centres on the face x = 0;
@@ -449,6 +449,26 @@ TEST(VoxelPolycube, GeneratedSolidsOfAnyGenus)
     Nested_mesh mesh(polycube);
     expect_conforming(mesh, true, &polycube);
   }
+  // Along the axes of a turned torus, the polycube of the torus before the turn.
+  const std::array<double, 3> k{1. / std::sqrt(14.), 2. / std::sqrt(14.), 3. / std::sqrt(14.)};
+  Soup unit_vectors;
+  unit_vectors.points = {Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1)};
+  const Soup turned_axes = turned(unit_vectors, k, 0.7);
+  std::array<std::array<double, 3>, 3> axes;
+  for(int a = 0; a < 3; ++a) axes[a] = {turned_axes.points[a].x(), turned_axes.points[a].y(), turned_axes.points[a].z()};
+  M3::Voxel_polycube_report straight, along;
+  const M3::Polycube upright = M3::voxel_polycube(surface_of(torus(2., 0.5, 64, 24)), straight);
+  const M3::Polycube turned_back = M3::voxel_polycube(surface_of(turned(torus(2., 0.5, 64, 24), k, 0.7)), along, 8, 128, axes);
+  EXPECT_EQ(along.status, M3::Error_code::SUCCESS) << along.message;
+  EXPECT_EQ(along.axes, axes);
+  EXPECT_EQ(along.resolution, straight.resolution);
+  EXPECT_EQ(turned_back.cells(), upright.cells());
+  for(int a = 0; a < 3; ++a) EXPECT_NEAR(along.origin[a], straight.origin[a], 1e-12);
+  M3::Voxel_polycube_report skewed;
+  axes[0][1] += 0.01;
+  EXPECT_TRUE(M3::voxel_polycube(surface_of(torus(2., 0.5, 64, 24)), skewed, 8, 128, axes).cells().empty());
+  EXPECT_EQ(skewed.status, M3::Error_code::INVALID_PARAMETER);
+
   // A handle thinner than the cells of the largest resolution allowed: a clear failure.
   M3::Voxel_polycube_report thin;
   M3::voxel_polycube(surface_of(torus(2., 0.04, 96, 8)), thin, 4, 16);

@@ -227,7 +227,11 @@ struct Voxel_polycube_report
   int resolution = 0;                  ///< cells along the longest side of the solid's bounding box
   int resolutions_tried = 0;
   double cell_size = 0;
-  std::array<double, 3> origin{};      ///< where grid point (0, 0, 0) lies in the solid's coordinates
+  /// The grid's axes, orthonormal and right-handed (the coordinate axes unless others were given).
+  std::array<std::array<double, 3>, 3> axes{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  /// Grid point (i, j, k) lies at sum_a (origin[a] + (i, j, k)[a] cell_size) axes[a] in the solid's
+  /// coordinates: `origin` is in the axes' coordinates.
+  std::array<double, 3> origin{};
   std::size_t inside_cells = 0;        ///< cells whose centre is inside the solid
   std::size_t removed_cells = 0;       ///< inside cells not in the largest piece
   std::size_t added_cells = 0;         ///< to fill cavities and to mend non-manifold edges and vertices

@@ -18,6 +18,8 @@
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <algorithm>
 #include <array>
@@ -185,29 +187,16 @@ std::size_t mark_inside_cells(const TriangleMesh& tm, const Tree& tree, const Si
   return count;
 }
 
-} // namespace internal
-
-/// \ingroup PkgMeccano3Stages
-/// A polycube of the genus of the closed surface `tm` (one component), from a grid of cubic cells
-/// aligned with its bounding box, `resolution` cells along the box's longest side: the cells whose
-/// centre is inside the solid, the largest face-connected piece of them, its cavities filled, and
-/// around each grid point where its boundary is not a disk the eight cells filled, until it is a
-/// valid polycube (`Polycube_check::is_valid()`). When its genus is not the surface's (a handle
-/// thinner than the cells is lost, or cells close a gap), the resolution doubles, up to
-/// `max_resolution` (at most 256: up to 16.8 million cells, each tested inside). The grid point (i, j, k) lies at `report.origin` + (i, j, k) `report.cell_size`
-/// in the solid's coordinates; the block has a layer of empty cells all around the solid.
-/// `report.status` is `Error_code::PLACEMENT_FAILED` when no resolution gives a valid polycube of
-/// the surface's genus.
+// `voxel_polycube()` along the coordinate axes of `tm`, `report` holding the axes already.
 template <class TriangleMesh>
-Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, int resolution = 8,
-                        int max_resolution = 128)
+Polycube voxel_polycube_along_coordinates(const TriangleMesh& tm, Voxel_polycube_report& report, int resolution,
+                                          int max_resolution)
 {
   using Point = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
   using K = typename CGAL::Kernel_traits<Point>::Kernel;
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
   const auto start = std::chrono::steady_clock::now();
-  report = Voxel_polycube_report();
   report.surface_genus = int(2 - (long(num_vertices(tm)) - long(num_edges(tm)) + long(num_faces(tm)))) / 2;
   Tree tree(faces(tm).first, faces(tm).second, tm);
   const CGAL::Side_of_triangle_mesh<TriangleMesh, K> inside(tree);
@@ -257,6 +246,53 @@ Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, i
                                                   std::to_string(report.check.components) + " pieces") + ")";
   }
   return polycube;
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeccano3Stages
+/// A polycube of the genus of the closed surface `tm` (one component), from a grid of cubic cells
+/// along `axes` (orthonormal, right-handed: `INVALID_PARAMETER` otherwise), aligned with the solid's
+/// bounding box along them, `resolution` cells along the box's longest side: the cells whose
+/// centre is inside the solid, the largest face-connected piece of them, its cavities filled, and
+/// around each grid point where its boundary is not a disk the eight cells filled, until it is a
+/// valid polycube (`Polycube_check::is_valid()`). When its genus is not the surface's (a handle
+/// thinner than the cells is lost, or cells close a gap), the resolution doubles, up to
+/// `max_resolution` (at most 256: up to 16.8 million cells). The grid point (i, j, k) lies at
+/// `report.origin` + (i, j, k) `report.cell_size` in the axes' coordinates (see
+/// `Voxel_polycube_report`); the block has a layer of empty cells all around the solid.
+/// `report.status` is `Error_code::PLACEMENT_FAILED` when no resolution gives a valid polycube of
+/// the surface's genus.
+template <class TriangleMesh>
+Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, int resolution = 8,
+                        int max_resolution = 128,
+                        const std::array<std::array<double, 3>, 3>& axes = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}})
+{
+  using Point = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
+  report = Voxel_polycube_report();
+  const auto& a = axes;
+  const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                     a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  double off = std::abs(det - 1);
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j) off += std::abs(a[i][0] * a[j][0] + a[i][1] * a[j][1] + a[i][2] * a[j][2] - (i == j));
+  if(!(off < 1e-9)) {
+    report.status = Error_code::INVALID_PARAMETER;
+    report.message = "the grid's axes are not orthonormal and right-handed";
+    return Polycube({});
+  }
+  report.axes = axes;
+  if(axes == Voxel_polycube_report().axes)
+    return internal::voxel_polycube_along_coordinates(tm, report, resolution, max_resolution);
+  // The surface in the axes' coordinates.
+  CGAL::Surface_mesh<Point> turned;
+  CGAL::copy_face_graph(tm, turned);
+  for(auto v : vertices(turned)) {
+    const Point p = turned.point(v);
+    turned.point(v) = Point(a[0][0] * p.x() + a[0][1] * p.y() + a[0][2] * p.z(), a[1][0] * p.x() + a[1][1] * p.y() + a[1][2] * p.z(),
+                            a[2][0] * p.x() + a[2][1] * p.y() + a[2][2] * p.z());
+  }
+  return internal::voxel_polycube_along_coordinates(turned, report, resolution, max_resolution);
 }
 
 } // namespace Meccano_3
