@@ -425,7 +425,7 @@ private:
     if(map_output) *map_output = take_surface_map();
     clear();
     std::vector<typename C3T3::Vertex_handle> handles;
-    if(!internal::tetrahedron_soup_to_c3t3(soup, internal::sorted_face_uses(soup.tetrahedra), c3t3, &handles)) {
+    if(!tetrahedron_soup_to_c3t3(soup, c3t3, &handles)) {
       result_.status = Error_code::OUTPUT_FAILED;
       result_.message = "the mesh could not be stored in the C3T3";
       return;

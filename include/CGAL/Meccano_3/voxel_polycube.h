@@ -11,6 +11,7 @@
 
 #include <CGAL/Meccano_3/Meccano_result.h>
 #include <CGAL/Meccano_3/Polycube.h>
+#include <CGAL/Meccano_3/internal/vec3.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -270,12 +271,11 @@ Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, i
 {
   using Point = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
   report = Voxel_polycube_report();
+  using internal::dot;
   const auto& a = axes;
-  const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                     a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-  double off = std::abs(det - 1);
+  double off = std::abs(dot(internal::cross(a[0], a[1]), a[2]) - 1);
   for(int i = 0; i < 3; ++i)
-    for(int j = 0; j < 3; ++j) off += std::abs(a[i][0] * a[j][0] + a[i][1] * a[j][1] + a[i][2] * a[j][2] - (i == j));
+    for(int j = 0; j < 3; ++j) off += std::abs(dot(a[i], a[j]) - (i == j));
   if(!(off < 1e-9)) {
     report.status = Error_code::INVALID_PARAMETER;
     report.message = "the grid's axes are not orthonormal and right-handed";
@@ -288,9 +288,8 @@ Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, i
   CGAL::Surface_mesh<Point> turned;
   CGAL::copy_face_graph(tm, turned);
   for(auto v : vertices(turned)) {
-    const Point p = turned.point(v);
-    turned.point(v) = Point(a[0][0] * p.x() + a[0][1] * p.y() + a[0][2] * p.z(), a[1][0] * p.x() + a[1][1] * p.y() + a[1][2] * p.z(),
-                            a[2][0] * p.x() + a[2][1] * p.y() + a[2][2] * p.z());
+    const internal::Vec3 p{turned.point(v).x(), turned.point(v).y(), turned.point(v).z()};
+    turned.point(v) = Point(dot(a[0], p), dot(a[1], p), dot(a[2], p));
   }
   return internal::voxel_polycube_along_coordinates(turned, report, resolution, max_resolution);
 }
