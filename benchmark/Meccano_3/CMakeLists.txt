@@ -14,6 +14,9 @@ add_executable(benchmark_adaptivity benchmark_adaptivity.cpp)
 target_link_libraries(benchmark_adaptivity PRIVATE CGAL::Meccano_3)
 add_executable(compare_relocations compare_relocations.cpp)
 target_link_libraries(compare_relocations PRIVATE CGAL::Meccano_3)
+add_executable(rounding_spread rounding_spread.cpp)
+target_link_libraries(rounding_spread PRIVATE CGAL::Meccano_3)
+target_include_directories(rounding_spread PRIVATE ${PROJECT_SOURCE_DIR}/test/Meccano_3/include) # the stress family
 add_executable(voxel_polycubes voxel_polycubes.cpp)
 target_link_libraries(voxel_polycubes PRIVATE CGAL::Meccano_3)
 # The comparison with TetGen and CGAL Mesh_3.

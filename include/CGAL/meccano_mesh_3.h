@@ -103,8 +103,8 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamDefault{the largest cube at the centre inside the sphere free of the surface}
   \cgalParamNEnd
   \cgalParamNBegin{meccano_axes}
-    \cgalParamDescription{the cube's axes: three orthonormal, right-handed vectors; they orient the
-      partition (the first rotation tried)}
+    \cgalParamDescription{the cube's axes: three orthonormal, right-handed vectors (to 1e-9;
+      `Meccano_3::Error_code::INVALID_PARAMETER` otherwise); they orient the partition (the first rotation tried)}
     \cgalParamType{`std::array<std::array<double,3>,3>`}
     \cgalParamDefault{the principal axes, or the coordinate axes when `principal_axes` is false}
   \cgalParamNEnd

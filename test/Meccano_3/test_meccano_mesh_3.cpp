@@ -349,6 +349,19 @@ TEST(MeccanoMesh3, BoxMeccanoAndTheMeccanosTried)
     EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::meccano_cubes(bad)).status, M3::Error_code::INVALID_PARAMETER);
   EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::meccano_attempts(0)).status, M3::Error_code::INVALID_PARAMETER);
   EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::box_elongation(0.5)).status, M3::Error_code::INVALID_PARAMETER);
+  // The cube's axes must be a frame: skewed, left-handed or NaN axes are refused by name.
+  using Axes = std::array<std::array<double, 3>, 3>;
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  const Axes turned{{{c, s, 0.}, {-s, c, 0.}, {0., 0., 1.}}};
+  for(const Axes& bad : {Axes{{{1., 0.01, 0.}, {0., 1., 0.}, {0., 0., 1.}}}, Axes{{{0., 1., 0.}, {1., 0., 0.}, {0., 0., 1.}}},
+                         Axes{{{std::nan(""), 0., 0.}, {0., 1., 0.}, {0., 0., 1.}}}}) {
+    const auto refused = CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::meccano_axes(bad));
+    EXPECT_EQ(refused.status, M3::Error_code::INVALID_PARAMETER);
+    EXPECT_NE(refused.message.find("meccano_axes"), std::string::npos) << refused.message;
+  }
+  const auto along_turned = CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::relative_tolerance(0.004).meccano_axes(turned));
+  ASSERT_TRUE(along_turned.success()) << along_turned.message;
+  EXPECT_EQ(along_turned.placement.axes, turned);
 }
 
 // The optimizer's work is bounded by `max_work` vertex visits per vertex: within one sweep of it.

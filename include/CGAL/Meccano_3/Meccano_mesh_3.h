@@ -32,6 +32,7 @@
 #include <functional>
 #include <new>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -77,10 +78,10 @@ Cell_size<Point_3> cell_size_of(const V& v)
   return size;
 }
 
-// The options of `meccano_mesh_3()` and `Meccano_mesh_3::build()` from the named parameters; false
-// when one is out of range.
+// The options of `meccano_mesh_3()` and `Meccano_mesh_3::build()` from the named parameters; the
+// options out of range named (empty when none is).
 template <class NamedParameters>
-bool read_settings(const NamedParameters& np, Meccano_settings& settings)
+std::string read_settings(const NamedParameters& np, Meccano_settings& settings)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -121,10 +122,26 @@ bool read_settings(const NamedParameters& np, Meccano_settings& settings)
   settings.sliding_sweeps = choose_parameter(get_parameter(np, mnp::sliding_sweeps), defaults::sliding_sweeps);
   settings.repair_rounds = choose_parameter(get_parameter(np, mnp::repair_rounds), defaults::repair_rounds);
   settings.max_work = choose_parameter(get_parameter(np, mnp::max_work), defaults::max_work);
-  return settings.tolerance >= 0 && settings.relative_tolerance > 0 && settings.max_level >= 0 &&
-         settings.max_sweeps >= 0 && settings.sliding_sweeps >= 0 && (!settings.size || *settings.size > 0) &&
-         cubes_in_range && settings.box_elongation >= 1 && settings.meccano_attempts >= 1 &&
-         settings.retry_quality <= 1 && settings.max_memory >= 0 && settings.max_work >= 0;
+  const auto& c = settings.center;
+  const std::pair<bool, const char*> checks[] = {
+    {settings.tolerance >= 0 && settings.tolerance < HUGE_VAL, "tolerance"},
+    {settings.relative_tolerance > 0 && settings.relative_tolerance < HUGE_VAL, "relative_tolerance"},
+    {!c || (std::isfinite((*c)[0]) && std::isfinite((*c)[1]) && std::isfinite((*c)[2])), "meccano_center"},
+    {!settings.size || (*settings.size > 0 && *settings.size < HUGE_VAL), "meccano_size"},
+    {!settings.axes || is_orthonormal_right_handed(*settings.axes), "meccano_axes (not orthonormal and right-handed)"},
+    {cubes_in_range, "meccano_cubes"},
+    {settings.box_elongation >= 1, "box_elongation"},
+    {settings.meccano_attempts >= 1, "meccano_attempts"},
+    {settings.retry_quality <= 1, "retry_quality"},
+    {settings.max_level >= 0, "max_level"},
+    {settings.max_memory >= 0, "max_memory"},
+    {settings.max_sweeps >= 0, "max_sweeps"},
+    {settings.sliding_sweeps >= 0, "sliding_sweeps"},
+    {settings.max_work >= 0, "max_work"}};
+  std::string out_of_range;
+  for(const auto& [in_range, name] : checks)
+    if(!in_range) out_of_range += (out_of_range.empty() ? "" : ", ") + std::string(name);
+  return out_of_range;
 }
 
 } // namespace internal
@@ -462,8 +479,8 @@ private:
       return result;
     };
     internal::Meccano_settings settings;
-    if(!internal::read_settings(np, settings))
-      return finish(Error_code::INVALID_PARAMETER, "a tolerance, size, number of cubes or limit is out of range");
+    if(const std::string out_of_range = internal::read_settings(np, settings); !out_of_range.empty())
+      return finish(Error_code::INVALID_PARAMETER, "out of range: " + out_of_range);
     internal::Cell_size<Point_3> cell_size;
     if constexpr(!is_default_parameter<NamedParameters, mnp::cell_size_t>::value)
       cell_size = internal::cell_size_of<Point_3>(get_parameter(np, mnp::cell_size));

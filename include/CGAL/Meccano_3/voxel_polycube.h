@@ -273,10 +273,7 @@ Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, i
   report = Voxel_polycube_report();
   using internal::dot;
   const auto& a = axes;
-  double off = std::abs(dot(internal::cross(a[0], a[1]), a[2]) - 1);
-  for(int i = 0; i < 3; ++i)
-    for(int j = 0; j < 3; ++j) off += std::abs(dot(a[i], a[j]) - (i == j));
-  if(!(off < 1e-9)) {
+  if(!internal::is_orthonormal_right_handed(axes)) {
     report.status = Error_code::INVALID_PARAMETER;
     report.message = "the grid's axes are not orthonormal and right-handed";
     return Polycube({});

@@ -28,6 +28,15 @@ inline Vec3 cross(const Vec3& a, const Vec3& b)
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 
+// Whether three vectors are an orthonormal right-handed frame, to 1e-9 in all (false on NaN).
+inline bool is_orthonormal_right_handed(const std::array<Vec3, 3>& a)
+{
+  double off = std::abs(dot(cross(a[0], a[1]), a[2]) - 1);
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j) off += std::abs(dot(a[i], a[j]) - (i == j));
+  return off < 1e-9;
+}
+
 // The cube root of x, to a few ulps, three times faster than std::cbrt (it dominated the optimizer):
 // an exponent-thirding first guess, then two Halley steps (cubic convergence).
 inline double cube_root(double x)
