@@ -272,33 +272,37 @@ TEST(MeccanoMesh3, AnAcceptedDiagnosisIsNotCheckedAgain)
   EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
 }
 
-// The method computes a solid of extreme size in a unit box: two copies scaled by 2^60 and 2^-60 get the
-// same mesh, scaled, bit for bit. A memory limit stops the refinement before it grows; a caller can
-// stop a run.
+// The method computes a solid of extreme size in a unit box: copies scaled by 2^60 and 2^-60 get the
+// same mesh, scaled, bit for bit, and so does CGAL's sphere scaled by 2^-38 (left in its units, its face
+// maps folded). A memory limit stops the refinement before it grows; a caller can stop a run.
 TEST(MeccanoMesh3, UnitsMemoryLimitAndStop)
 {
   const Mesh surface = accepted(star_blob(3));
-  auto scaled_by = [&](int exponent) {
-    Mesh scaled = surface;
+  auto scaled_by = [](Mesh scaled, int exponent) {
     for(auto v : vertices(scaled)) {
       const Point& p = scaled.point(v);
       scaled.point(v) = Point(std::ldexp(p.x(), exponent), std::ldexp(p.y(), exponent), std::ldexp(p.z(), exponent));
     }
     return scaled;
   };
-  C3T3 a, b;
-  const auto ra = CGAL::meccano_mesh_3(scaled_by(-60), a, M3::parameters::relative_tolerance(0.004));
-  const auto rb = CGAL::meccano_mesh_3(scaled_by(60), b, M3::parameters::relative_tolerance(0.004));
-  ASSERT_TRUE(ra.success() && rb.success()) << ra.message << rb.message;
-  M3::Tetrahedron_soup<Point> sa, sb;
-  M3::c3t3_to_tetrahedron_soup(a, sa);
-  M3::c3t3_to_tetrahedron_soup(b, sb);
-  ASSERT_EQ(sa.points.size(), sb.points.size());
-  for(std::size_t i = 0; i < sa.points.size(); ++i)
-    for(int k = 0; k < 3; ++k) ASSERT_EQ(std::ldexp(sa.points[i][k], 120), sb.points[i][k]) << i;
-  EXPECT_EQ(sa.tetrahedra, sb.tetrahedra);
-  EXPECT_EQ(std::ldexp(ra.tolerance, 120), rb.tolerance);
-  EXPECT_EQ(std::ldexp(ra.placement.size, 120), rb.placement.size);
+  auto expect_same_mesh = [&](const Mesh& solid, int small, int large) {
+    C3T3 a, b;
+    const auto ra = CGAL::meccano_mesh_3(scaled_by(solid, small), a, M3::parameters::relative_tolerance(0.004));
+    const auto rb = CGAL::meccano_mesh_3(scaled_by(solid, large), b, M3::parameters::relative_tolerance(0.004));
+    ASSERT_TRUE(ra.success()) << "2^" << small << ": " << ra.message;
+    ASSERT_TRUE(rb.success()) << "2^" << large << ": " << rb.message;
+    M3::Tetrahedron_soup<Point> sa, sb;
+    M3::c3t3_to_tetrahedron_soup(a, sa);
+    M3::c3t3_to_tetrahedron_soup(b, sb);
+    ASSERT_EQ(sa.points.size(), sb.points.size());
+    for(std::size_t i = 0; i < sa.points.size(); ++i)
+      for(int k = 0; k < 3; ++k) ASSERT_EQ(std::ldexp(sa.points[i][k], large - small), sb.points[i][k]) << i;
+    EXPECT_EQ(sa.tetrahedra, sb.tetrahedra);
+    EXPECT_EQ(std::ldexp(ra.tolerance, large - small), rb.tolerance);
+    EXPECT_EQ(std::ldexp(ra.placement.size, large - small), rb.placement.size);
+  };
+  expect_same_mesh(surface, -60, 60);
+  expect_same_mesh(accepted_file("sphere.off"), -60, -38);
 
   C3T3 c3t3;
   const auto limited = CGAL::meccano_mesh_3(surface, c3t3, M3::parameters::relative_tolerance(1e-5).max_memory(1e7));
