@@ -42,6 +42,55 @@
 
 namespace CGAL {
 namespace Meccano_3 {
+namespace internal {
+
+// Eigen's SparseLU for Surface_mesh_parameterization, as CGAL::Eigen_solver_traits gives it, but
+// factoring once for the two systems of a patch: the parameterizer solves for u and for v with the
+// same matrix, and CGAL's traits factor it for each.
+class Sparse_lu_factored_once
+{
+  using Eigen_matrix = CGAL::Eigen_sparse_matrix<double>::EigenType;
+
+public:
+  using NT = double;
+  using Vector = CGAL::Eigen_vector<double>;
+  using Matrix = CGAL::Eigen_sparse_matrix<double>;
+
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D)
+  {
+    D = 1;
+    const Eigen_matrix& a = A.eigen_object();
+    if(!factored_ || !same(a, state_->matrix)) {
+      state_->matrix = a;
+      state_->solver.compute(state_->matrix);
+      factored_ = state_->solver.info() == Eigen::Success;
+      if(!factored_) return false;
+    }
+    X = Eigen::VectorXd(state_->solver.solve(static_cast<const Eigen::VectorXd&>(B)));
+    return state_->solver.info() == Eigen::Success;
+  }
+
+private:
+  static bool same(const Eigen_matrix& a, const Eigen_matrix& b)
+  {
+    const auto n = a.nonZeros();
+    return a.isCompressed() && b.isCompressed() && a.rows() == b.rows() && a.cols() == b.cols() &&
+           n == b.nonZeros() && std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+           std::equal(a.innerIndexPtr(), a.innerIndexPtr() + n, b.innerIndexPtr()) &&
+           std::equal(a.valuePtr(), a.valuePtr() + n, b.valuePtr());
+  }
+
+  // Shared between copies, as in CGAL::Eigen_solver_traits: the parameterizer copies its traits.
+  struct State
+  {
+    Eigen_matrix matrix;
+    Eigen::SparseLU<Eigen_matrix> solver;
+  };
+  std::shared_ptr<State> state_ = std::make_shared<State>();
+  bool factored_ = false;
+};
+
+} // namespace internal
 
 /// \ingroup PkgMeccano3Stages
 /// A point of the cube's boundary: its face id (1..6) and its point of [0,1]^3.
@@ -561,8 +610,7 @@ private:
     }
 
     using Border = SMP::Square_border_arc_length_parameterizer_3<Mesh>;
-    using Solver = CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
-    using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border, Solver>;
+    using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border, Sparse_lu_factored_once>;
     auto uv = mesh.template add_property_map<vertex_descriptor, typename K::Point_2>("v:uv").first;
     const SMP::Error_code status =
       SMP::parameterize(mesh, Parameterizer(Border(corners[0], corners[1], corners[2], corners[3])), border, uv);
