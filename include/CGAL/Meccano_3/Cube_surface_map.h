@@ -60,14 +60,15 @@ public:
   {
     D = 1;
     const Eigen_matrix& a = A.eigen_object();
-    if(!factored_ || !same(a, state_->matrix)) {
-      state_->matrix = a;
-      state_->solver.compute(state_->matrix);
-      factored_ = state_->solver.info() == Eigen::Success;
-      if(!factored_) return false;
+    State& s = *state_;
+    if(!s.factored || !same(a, s.matrix)) {
+      s.matrix = a;
+      s.solver.compute(s.matrix);
+      s.factored = s.solver.info() == Eigen::Success;
+      if(!s.factored) return false;
     }
-    X = Eigen::VectorXd(state_->solver.solve(static_cast<const Eigen::VectorXd&>(B)));
-    return state_->solver.info() == Eigen::Success;
+    X = Eigen::VectorXd(s.solver.solve(static_cast<const Eigen::VectorXd&>(B)));
+    return s.solver.info() == Eigen::Success;
   }
 
 private:
@@ -83,11 +84,11 @@ private:
   // Shared between copies, as in CGAL::Eigen_solver_traits: the parameterizer copies its traits.
   struct State
   {
-    Eigen_matrix matrix;
+    Eigen_matrix matrix; // the matrix factored, when `factored`
     Eigen::SparseLU<Eigen_matrix> solver;
+    bool factored = false;
   };
   std::shared_ptr<State> state_ = std::make_shared<State>();
-  bool factored_ = false;
 };
 
 } // namespace internal
