@@ -11,16 +11,19 @@
 
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/Meccano_placement.h>
+#include <CGAL/Meccano_3/Polycube_surface_partition.h>
 #include <CGAL/Meccano_3/Surface_partition.h>
 #include <CGAL/Meccano_3/parameters.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
 #include <CGAL/Meccano_3/voxel_polycube.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 
 #include <gtest/gtest.h>
 
 #include <numeric>
 #include <set>
+#include <tuple>
 #include <random>
 
 namespace {
@@ -476,6 +479,155 @@ TEST(VoxelPolycube, GeneratedSolidsOfAnyGenus)
   EXPECT_EQ(thin.resolutions_tried, 3);
   EXPECT_NE(thin.message.find("no polycube of the surface's genus 1 up to 16 cells along the longest side"), std::string::npos)
     << thin.message;
+}
+
+// The charts of a partition onto a polycube, checked from the partition alone: every point on the
+// input surface and the area kept; each chart one disk (connected, Euler characteristic 1) through
+// its square's four corners; each border a path of edges from the corner of its first grid point
+// to that of its second, with the charts of the two squares at its polycube edge on its two sides.
+void expect_polycube_charts(const Mesh& surface, const M3::Polycube& polycube, const M3::Polycube_partition& p)
+{
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+  Tree tree(faces(surface).first, faces(surface).second, surface);
+  double farthest = 0, area = 0;
+  for(const auto& q : p.points) farthest = std::max(farthest, tree.squared_distance(Point(q[0], q[1], q[2])));
+  EXPECT_LT(farthest, 1e-24);
+  Triangle_surface s;
+  for(const auto& q : p.points) s.points.push_back(q);
+  s.triangles = p.triangles;
+  ASSERT_TRUE(s.build_adjacency());
+  for(std::uint32_t f = 0; f < s.triangles.size(); ++f) area += s.area(f);
+  EXPECT_NEAR(area, CGAL::to_double(CGAL::Polygon_mesh_processing::area(surface)), 1e-9 * area);
+  const std::size_t squares = polycube.boundary().size();
+  ASSERT_EQ(p.chart.size(), p.triangles.size());
+  std::vector<std::vector<std::uint32_t>> charts(squares);
+  for(std::uint32_t f = 0; f < p.chart.size(); ++f) {
+    ASSERT_LT(p.chart[f], squares);
+    charts[p.chart[f]].push_back(f);
+  }
+  auto corner = [&](const M3::Polycube::Cell& c) {
+    const auto at = std::lower_bound(p.corner_points.begin(), p.corner_points.end(), c, M3::Polycube::by_z_y_x);
+    return at != p.corner_points.end() && *at == c ? p.corners[std::size_t(at - p.corner_points.begin())] : Triangle_surface::none;
+  };
+  std::size_t bad = 0;
+  for(std::uint32_t q = 0; q < squares; ++q) {
+    std::set<std::uint32_t> vertices, reached{charts[q].empty() ? 0u : charts[q][0]}, border;
+    std::vector<std::uint32_t> stack(reached.begin(), reached.end());
+    std::size_t halfedges_out = 0;
+    for(std::uint32_t f : charts[q])
+      for(int e = 0; e < 3; ++e) {
+        vertices.insert(s.triangles[f][e]);
+        if(p.chart[Triangle_surface::face(s.opposite[3 * f + e])] != q) ++halfedges_out, border.insert(s.triangles[f][e]);
+      }
+    while(!stack.empty()) {
+      const std::uint32_t f = stack.back();
+      stack.pop_back();
+      for(int e = 0; e < 3; ++e) {
+        const std::uint32_t g = Triangle_surface::face(s.opposite[3 * f + e]);
+        if(p.chart[g] == q && reached.insert(g).second) stack.push_back(g);
+      }
+    }
+    const long euler = long(vertices.size()) - long(3 * charts[q].size() + halfedges_out) / 2 + long(charts[q].size());
+    bool corners_on_border = true;
+    for(const auto& c : M3::internal::Polycube_boundary::corners(polycube, q)) corners_on_border = corners_on_border && border.count(corner(c)) == 1;
+    bad += charts[q].empty() || reached.size() != charts[q].size() || euler != 1 || !corners_on_border;
+  }
+  EXPECT_EQ(bad, 0u);
+  // Borders: one per polycube boundary edge (vertices + squares - edges = 2 - 2 genus).
+  const int genus = polycube.check().genus;
+  EXPECT_EQ(long(p.corner_points.size()) + long(squares) - long(p.borders.size()), 2 - 2 * genus);
+  std::size_t broken = 0;
+  for(const auto& b : p.borders) {
+    M3::Polycube::Cell to = b.from;
+    ++to[b.axis];
+    broken += b.path.size() < 2 || b.path.front() != corner(b.from) || b.path.back() != corner(to);
+    std::set<std::uint32_t> sides;
+    for(std::size_t i = 0; i + 1 < b.path.size(); ++i) {
+      std::uint32_t h = s.out_halfedge[b.path[i]];
+      while(s.target(h) != b.path[i + 1] && s.next_around_source(h) != s.out_halfedge[b.path[i]]) h = s.next_around_source(h);
+      if(s.target(h) != b.path[i + 1]) {
+        ++broken;
+        break;
+      }
+      sides.insert(p.chart[Triangle_surface::face(h)]);
+      sides.insert(p.chart[Triangle_surface::face(s.opposite[h])]);
+    }
+    broken += sides.size() != 2;
+  }
+  EXPECT_EQ(broken, 0u);
+}
+
+// Generated solids of genus 1 to 3 against their voxel polycubes of 8 to 32 cells on four grids
+// (centred on the box, and moved by fractions of a cell): each result either valid charts, the same
+// bit for bit twice, or a failure that says why and gives nothing. The torus gets its charts at 8
+// on the second grid (118 charts) and at 32 on the first; the others do not yet on any of these
+// (see the benchmarks' history).
+TEST(PolycubeSurfacePartition, ChartsOfSolidsOfAnyGenus)
+{
+  auto moved = [](Soup s, double dx) {
+    for(Point& q : s.points) q = Point(q.x() + dx, q.y(), q.z());
+    return s;
+  };
+  const Soup ring = torus(1.5, 0.5, 64, 24);
+  const std::array<std::array<double, 3>, 3> identity{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  const std::array<std::array<double, 3>, 4> shifts{{{0, 0, 0}, {0.31, 0.17, 0.43}, {-0.23, 0.37, -0.11}, {0.41, -0.29, 0.19}}};
+  const std::vector<std::pair<std::string, Mesh>> solids{
+    {"torus", surface_of(torus(2., 0.5, 64, 24))},
+    {"two tori", united(surface_of(moved(ring, -1.7)), surface_of(moved(ring, 1.7)))},
+    {"trefoil knot tube", surface_of(closed_tube(trefoil, 0.3, 240, 16))},
+    {"three tori", united(united(surface_of(moved(ring, -3.4)), surface_of(ring)), surface_of(moved(ring, 3.4)))}};
+  for(const auto& [name, surface] : solids) {
+    std::vector<Vec3> points;
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    triangle_soup(surface, points, triangles);
+    for(int resolution = 8; resolution <= 32; resolution *= 2)
+    for(const auto& shift : shifts) {
+      M3::Voxel_polycube_report voxels;
+      const M3::Polycube polycube = M3::voxel_polycube(surface, voxels, resolution, resolution, identity, shift);
+      if(voxels.status != M3::Error_code::SUCCESS) continue;
+      const M3::Polycube_grid grid{voxels.axes, voxels.origin, voxels.cell_size};
+      M3::Polycube_partition partition, again;
+      const M3::Polycube_partition_report report = M3::partition_surface_onto_polycube(points, triangles, polycube, grid, partition);
+      const std::string at = name + " at " + std::to_string(resolution) + ", shift " + std::to_string(shift[0]) + ": " + report.message;
+      if(name == "torus" && ((resolution == 8 && shift == shifts[1]) || (resolution == 32 && shift == shifts[0])))
+        EXPECT_EQ(report.status, M3::Error_code::SUCCESS) << at;
+      if(report.status != M3::Error_code::SUCCESS) {
+        EXPECT_EQ(report.status, M3::Error_code::PARTITION_FAILED) << at;
+        EXPECT_FALSE(report.message.empty()) << at;
+        EXPECT_TRUE(partition.points.empty() && partition.triangles.empty() && partition.chart.empty()) << at;
+        continue;
+      }
+      EXPECT_EQ(report.charts, polycube.boundary().size()) << at;
+      EXPECT_EQ(report.pieces, partition.corner_points.size()) << at;
+      expect_polycube_charts(surface, polycube, partition);
+      M3::partition_surface_onto_polycube(points, triangles, polycube, grid, again);
+      EXPECT_TRUE(again.points == partition.points && again.triangles == partition.triangles && again.chart == partition.chart &&
+                  again.corners == partition.corners) << at;
+    }
+  }
+  // The sphere against the torus's polycube and grid: it does not separate the polycube's centres.
+  M3::Voxel_polycube_report voxels;
+  const Mesh torus_surface = surface_of(torus(2., 0.5, 64, 24));
+  const M3::Polycube polycube = M3::voxel_polycube(torus_surface, voxels, 32, 32);
+  std::vector<Vec3> points;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  triangle_soup(surface_of(transformed(icosphere(4), [](const Point& q) { return Point(2 * q.x(), 2 * q.y(), 2 * q.z()); })), points, triangles);
+  M3::Polycube_partition partition;
+  const M3::Polycube_grid grid{voxels.axes, voxels.origin, voxels.cell_size};
+  const auto wrong = M3::partition_surface_onto_polycube(points, triangles, polycube, grid, partition);
+  EXPECT_EQ(wrong.status, M3::Error_code::PARTITION_FAILED);
+  EXPECT_FALSE(wrong.message.empty());
+  EXPECT_TRUE(partition.points.empty() && partition.chart.empty());
+  const auto invalid = M3::partition_surface_onto_polycube(points, triangles, M3::Polycube({{0, 0, 0}, {1, 1, 0}}), grid, partition);
+  EXPECT_EQ(invalid.status, M3::Error_code::INVALID_PARAMETER);
+  // A grid moved by half a cell would leave inside cells in the block's outer layer: refused.
+  M3::Voxel_polycube_report beyond;
+  EXPECT_TRUE(M3::voxel_polycube(torus_surface, beyond, 8, 8, identity, {0.5, 0., 0.}).cells().empty());
+  EXPECT_EQ(beyond.status, M3::Error_code::INVALID_PARAMETER);
+  // Cells far too small for the surface (it would be cut into billions of pieces): refused.
+  const auto tiny = M3::partition_surface_onto_polycube(points, triangles, polycube, {grid.axes, grid.origin, 1e-6}, partition);
+  EXPECT_EQ(tiny.status, M3::Error_code::INVALID_PARAMETER);
+  EXPECT_NE(tiny.message.find("more than 600 cells"), std::string::npos) << tiny.message;
 }
 
 } // namespace

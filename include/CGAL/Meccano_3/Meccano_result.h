@@ -240,6 +240,20 @@ struct Voxel_polycube_report
 };
 
 /// \ingroup PkgMeccano3Reports
+/// Figures of `partition_surface_onto_polycube()`.
+struct Polycube_partition_report
+{
+  Error_code status = Error_code::SUCCESS;
+  std::string message;
+  std::size_t input_triangles = 0, triangles = 0; ///< before and after the splits and cuts
+  std::size_t pieces = 0;  ///< of the surface cut by the planes through the cell centres
+  std::size_t charts = 0;  ///< one per boundary square
+  std::size_t borders = 0; ///< one per boundary edge
+  int split_rounds = 0;    ///< of edge splits in pieces too small for their spokes
+  double seconds = 0;
+};
+
+/// \ingroup PkgMeccano3Reports
 /// Whether a labelling of the triangles is compatible with the cube, and why not.
 struct Partition_check
 {

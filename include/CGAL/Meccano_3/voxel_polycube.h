@@ -191,7 +191,7 @@ std::size_t mark_inside_cells(const TriangleMesh& tm, const Tree& tree, const Si
 // `voxel_polycube()` along the coordinate axes of `tm`, `report` holding the axes already.
 template <class TriangleMesh>
 Polycube voxel_polycube_along_coordinates(const TriangleMesh& tm, Voxel_polycube_report& report, int resolution,
-                                          int max_resolution)
+                                          int max_resolution, const std::array<double, 3>& shift)
 {
   using Point = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
   using K = typename CGAL::Kernel_traits<Point>::Kernel;
@@ -213,7 +213,7 @@ Polycube voxel_polycube_along_coordinates(const TriangleMesh& tm, Voxel_polycube
     for(int a = 0; a < 3; ++a) {
       const double extent = box.max(a) - box.min(a);
       cells[a] = int(std::ceil(extent / report.cell_size)) + 2;
-      report.origin[a] = 0.5 * (box.min(a) + box.max(a)) - 0.5 * cells[a] * report.cell_size;
+      report.origin[a] = 0.5 * (box.min(a) + box.max(a)) + (shift[a] - 0.5 * cells[a]) * report.cell_size;
     }
     internal::Cell_grid grid(cells);
     report.inside_cells = internal::mark_inside_cells(tm, tree, inside, report.origin, report.cell_size, cells, grid);
@@ -261,26 +261,30 @@ Polycube voxel_polycube_along_coordinates(const TriangleMesh& tm, Voxel_polycube
 /// thinner than the cells is lost, or cells close a gap), the resolution doubles, up to
 /// `max_resolution` (at most 256: up to 16.8 million cells). The grid point (i, j, k) lies at
 /// `report.origin` + (i, j, k) `report.cell_size` in the axes' coordinates (see
-/// `Voxel_polycube_report`); the block has a layer of empty cells all around the solid.
+/// `Voxel_polycube_report`); the block has a layer of empty cells all around the solid. The grid
+/// is centred on the box, moved by `shift` cells along the axes (each within +-0.45, so that the
+/// layer stays empty: `INVALID_PARAMETER` otherwise): another grid of the same cells for a surface
+/// that meets the first one too nearly at places (see `partition_surface_onto_polycube()`).
 /// `report.status` is `Error_code::PLACEMENT_FAILED` when no resolution gives a valid polycube of
 /// the surface's genus.
 template <class TriangleMesh>
 Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, int resolution = 8,
                         int max_resolution = 128,
-                        const std::array<std::array<double, 3>, 3>& axes = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}})
+                        const std::array<std::array<double, 3>, 3>& axes = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},
+                        const std::array<double, 3>& shift = {0, 0, 0})
 {
   using Point = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
   report = Voxel_polycube_report();
   using internal::dot;
   const auto& a = axes;
-  if(!internal::is_orthonormal_right_handed(axes)) {
+  if(!internal::is_orthonormal_right_handed(axes) || !(std::abs(shift[0]) <= 0.45 && std::abs(shift[1]) <= 0.45 && std::abs(shift[2]) <= 0.45)) {
     report.status = Error_code::INVALID_PARAMETER;
-    report.message = "the grid's axes are not orthonormal and right-handed";
+    report.message = "the grid's axes are not orthonormal and right-handed, or its shift is beyond 0.45 cell";
     return Polycube({});
   }
   report.axes = axes;
   if(axes == Voxel_polycube_report().axes)
-    return internal::voxel_polycube_along_coordinates(tm, report, resolution, max_resolution);
+    return internal::voxel_polycube_along_coordinates(tm, report, resolution, max_resolution, shift);
   // The surface in the axes' coordinates.
   CGAL::Surface_mesh<Point> turned;
   CGAL::copy_face_graph(tm, turned);
@@ -288,7 +292,7 @@ Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, i
     const internal::Vec3 p{turned.point(v).x(), turned.point(v).y(), turned.point(v).z()};
     turned.point(v) = Point(dot(a[0], p), dot(a[1], p), dot(a[2], p));
   }
-  return internal::voxel_polycube_along_coordinates(turned, report, resolution, max_resolution);
+  return internal::voxel_polycube_along_coordinates(turned, report, resolution, max_resolution, shift);
 }
 
 } // namespace Meccano_3
