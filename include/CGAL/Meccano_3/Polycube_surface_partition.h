@@ -105,10 +105,12 @@ inline std::uint64_t edge_key(std::uint32_t u, std::uint32_t w)
   return (std::uint64_t(std::min(u, w)) << 32) | std::max(u, w);
 }
 
-// Splits the edges `marked` holds (edge keys, sorted) at their midpoints, each triangle into two,
-// three or four.
-inline void split_edges(Leveled_surface& ls, const std::vector<std::uint64_t>& marked)
+// Splits the edges `marked` holds (edge keys, in any order, repeated or not) at their midpoints,
+// each triangle into two, three or four.
+inline void split_edges(Leveled_surface& ls, std::vector<std::uint64_t> marked)
 {
+  std::sort(marked.begin(), marked.end());
+  marked.erase(std::unique(marked.begin(), marked.end()), marked.end());
   Triangle_surface& s = ls.s;
   std::unordered_map<std::uint64_t, std::uint32_t> midpoint;
   auto middle = [&](std::uint32_t u, std::uint32_t w) {
@@ -146,9 +148,7 @@ inline void split_long_edges(Leveled_surface& ls, double length)
       for(int i = 0; i < 3; ++i)
         if(norm(ls.s.points[t[i]] - ls.s.points[t[(i + 1) % 3]]) > length) marked.push_back(edge_key(t[i], t[(i + 1) % 3]));
     if(marked.empty()) return;
-    std::sort(marked.begin(), marked.end());
-    marked.erase(std::unique(marked.begin(), marked.end()), marked.end());
-    split_edges(ls, marked);
+    split_edges(ls, std::move(marked));
   }
 }
 
@@ -285,7 +285,7 @@ inline std::vector<std::uint32_t> piece_loop(const Triangle_surface& s, const st
   return loop;
 }
 
-// The spokes of one piece and its triangles' charts.
+// The spokes that cut a piece into the corners of its charts.
 class Piece_cutter
 {
 public:
@@ -301,12 +301,13 @@ public:
   {
     const std::size_t k = middle.size();
     spokes.assign(k, {});
-    std::vector<std::uint32_t> vertices;
-    for(std::uint32_t h : loop) mark(s_.source(h), on_loop, vertices);
     // Centres to try: vertices two edges or more from the loop (their ring inside the piece) with at
     // least a ring vertex per spoke first, the farthest from the loop, then of the largest degree.
-    std::vector<std::uint32_t> front;
-    for(std::uint32_t h : loop) front.push_back(s_.source(h));
+    std::vector<std::uint32_t> vertices, front;
+    for(std::uint32_t h : loop) {
+      mark(s_.source(h), on_loop, vertices);
+      front.push_back(s_.source(h));
+    }
     std::vector<std::pair<std::array<long, 4>, std::uint32_t>> centres;
     for(long depth = 1; !front.empty(); ++depth) {
       std::vector<std::uint32_t> next;
@@ -332,7 +333,7 @@ public:
     std::vector<std::uint32_t> turned(k);
     bool ok = false;
     for(std::size_t c = 0; c < std::min<std::size_t>(centres.size(), 16) && !ok; ++c)
-      ok = forest_spokes(centres[c].second, middle, vertices, spokes);
+      ok = forest_spokes(centres[c].second, middle, spokes);
     for(std::size_t c = 0; c < std::min<std::size_t>(centres.size(), 3) && !ok; ++c)
       for(std::size_t first = 0; first < k && !ok; ++first) {
         for(std::size_t j = 0; j < k; ++j) turned[j] = middle[(first + j) % k];
@@ -401,71 +402,31 @@ private:
     return true;
   }
 
-  // The spokes as the paths of a shortest-path forest grown from the centre's ring vertices inside
-  // the piece: paths of different trees never meet, so spokes whose middles lie in different trees
-  // are the spokes wanted, in the arcs' order. False when two middles lie in one tree.
-  bool forest_spokes(std::uint32_t centre, const std::vector<std::uint32_t>& middle, const std::vector<std::uint32_t>& vertices,
-                     std::vector<std::vector<std::uint32_t>>& spokes)
+  // Shortest paths through free inside vertices from `sources` (each at distance 0, each the root of
+  // its tree), reaching the vertices `ends` without passing through them, until `wanted` of them are
+  // reached. Leaves `distance_` and `before_` set on the vertices it adds to `touched`.
+  void grow(const std::vector<std::uint32_t>& sources, const std::vector<std::uint32_t>& ends, std::size_t wanted,
+            std::vector<std::uint32_t>& touched)
   {
     using Entry = std::pair<double, std::uint32_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-    for_each_neighbor(centre, [&](std::uint32_t w) {
-      if(mark_[w] != inside) return;
-      distance_[w] = 0;
-      before_[w] = w;
-      queue.push({0., w});
-    });
-    mark_[centre] = taken;
+    for(std::uint32_t v : sources) {
+      distance_[v] = 0;
+      before_[v] = v;
+      touched.push_back(v);
+      queue.push({0., v});
+    }
     std::size_t reached = 0;
-    while(!queue.empty() && reached < middle.size()) {
+    while(!queue.empty() && reached < wanted) {
       const auto [dist, v] = queue.top();
       queue.pop();
       if(dist > distance_[v]) continue;
-      if(mark_[v] == on_loop) { // a middle: reached, not passed through
+      if(std::find(ends.begin(), ends.end(), v) != ends.end()) { // reached, not passed through
         ++reached;
         continue;
       }
       for_each_neighbor(v, [&, dist = dist, v = v](std::uint32_t w) {
-        const bool end = mark_[w] == on_loop && std::find(middle.begin(), middle.end(), w) != middle.end();
-        if(!end && mark_[w] != inside) return;
-        const double through = dist + norm(s_.points[w] - s_.points[v]);
-        if(through >= distance_[w]) return;
-        distance_[w] = through;
-        before_[w] = v;
-        queue.push({through, w});
-      });
-    }
-    std::vector<std::uint32_t> roots;
-    for(std::size_t j = 0; j < middle.size(); ++j) {
-      spokes[j] = {middle[j]};
-      if(distance_[middle[j]] == infinity) break;
-      for(std::uint32_t v = middle[j]; before_[v] != v;) spokes[j].push_back(v = before_[v]);
-      spokes[j].push_back(centre);
-      std::reverse(spokes[j].begin(), spokes[j].end());
-      roots.push_back(spokes[j][1]);
-    }
-    for(std::uint32_t v : vertices) distance_[v] = infinity;
-    mark_[centre] = inside;
-    std::sort(roots.begin(), roots.end());
-    return roots.size() == middle.size() && std::adjacent_find(roots.begin(), roots.end()) == roots.end();
-  }
-
-  // Extends spoke {centre, ring vertex} along a shortest path through free inside vertices to `end`.
-  bool path(std::vector<std::uint32_t>& spoke, std::uint32_t end)
-  {
-    const std::uint32_t start = spoke[1];
-    if(start == end) return true;
-    using Entry = std::pair<double, std::uint32_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-    std::vector<std::uint32_t> touched{start};
-    distance_[start] = 0;
-    queue.push({0., start});
-    while(!queue.empty() && queue.top().second != end) {
-      const auto [dist, v] = queue.top();
-      queue.pop();
-      if(dist > distance_[v]) continue;
-      for_each_neighbor(v, [&, dist = dist, v = v](std::uint32_t w) {
-        if(w != end && mark_[w] != inside) return;
+        if(mark_[w] != inside && std::find(ends.begin(), ends.end(), w) == ends.end()) return;
         const double through = dist + norm(s_.points[w] - s_.points[v]);
         if(through >= distance_[w]) return;
         if(distance_[w] == infinity) touched.push_back(w);
@@ -474,15 +435,57 @@ private:
         queue.push({through, w});
       });
     }
-    const bool found = !queue.empty();
-    std::vector<std::uint32_t> back;
-    for(std::uint32_t v = end; found && v != start; v = before_[v]) back.push_back(v);
-    for(auto it = back.rbegin(); it != back.rend(); ++it) {
-      spoke.push_back(*it);
-      if(*it != end) mark_[*it] = taken;
+  }
+
+  // The path of the tree `grow()` left from its root to `end`, empty when it did not reach it.
+  std::vector<std::uint32_t> traced(std::uint32_t end) const
+  {
+    std::vector<std::uint32_t> path;
+    if(distance_[end] == infinity) return path;
+    for(std::uint32_t v = end;; v = before_[v]) {
+      path.push_back(v);
+      if(before_[v] == v) break;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  // The spokes as the paths of a shortest-path forest grown from the centre's ring vertices inside
+  // the piece: paths of different trees never meet, so spokes whose middles lie in different trees
+  // are the spokes wanted, in the arcs' order. False when two middles lie in one tree.
+  bool forest_spokes(std::uint32_t centre, const std::vector<std::uint32_t>& middle, std::vector<std::vector<std::uint32_t>>& spokes)
+  {
+    std::vector<std::uint32_t> ring, touched, roots;
+    for_each_neighbor(centre, [&](std::uint32_t w) {
+      if(mark_[w] == inside) ring.push_back(w);
+    });
+    mark_[centre] = taken; // no path passes through it
+    grow(ring, middle, middle.size(), touched);
+    mark_[centre] = inside;
+    for(std::size_t j = 0; j < middle.size(); ++j) {
+      spokes[j] = traced(middle[j]);
+      if(spokes[j].empty()) break;
+      spokes[j].insert(spokes[j].begin(), centre);
+      roots.push_back(spokes[j][1]);
     }
     for(std::uint32_t v : touched) distance_[v] = infinity;
-    return found;
+    std::sort(roots.begin(), roots.end());
+    return roots.size() == middle.size() && std::adjacent_find(roots.begin(), roots.end()) == roots.end();
+  }
+
+  // Extends spoke {centre, ring vertex} along a shortest path through free inside vertices to `end`.
+  bool path(std::vector<std::uint32_t>& spoke, std::uint32_t end)
+  {
+    if(spoke[1] == end) return true;
+    std::vector<std::uint32_t> touched;
+    grow({spoke[1]}, {end}, 1, touched);
+    const std::vector<std::uint32_t> rest = traced(end);
+    for(std::size_t i = 1; i < rest.size(); ++i) {
+      spoke.push_back(rest[i]);
+      if(rest[i] != end) mark_[rest[i]] = taken;
+    }
+    for(std::uint32_t v : touched) distance_[v] = infinity;
+    return !rest.empty();
   }
 
   static constexpr double infinity = 1e300;
@@ -913,9 +916,7 @@ Polycube_partition_report partition_surface_onto_polycube(const PointRange& poin
     for(std::uint32_t id : small)
       for(std::uint32_t f : pieces.triangles[id])
         for(int e = 0; e < 3; ++e) marked.push_back(internal::edge_key(ls.s.triangles[f][e], ls.s.triangles[f][(e + 1) % 3]));
-    std::sort(marked.begin(), marked.end());
-    marked.erase(std::unique(marked.begin(), marked.end()), marked.end());
-    internal::split_edges(ls, marked);
+    internal::split_edges(ls, std::move(marked));
   }
   report.pieces = pieces.triangles.size();
   report.charts = polycube.boundary().size();

@@ -277,9 +277,10 @@ Polycube voxel_polycube(const TriangleMesh& tm, Voxel_polycube_report& report, i
   report = Voxel_polycube_report();
   using internal::dot;
   const auto& a = axes;
-  if(!internal::is_orthonormal_right_handed(axes) || !(std::abs(shift[0]) <= 0.45 && std::abs(shift[1]) <= 0.45 && std::abs(shift[2]) <= 0.45)) {
+  const bool shift_within = std::abs(shift[0]) <= 0.45 && std::abs(shift[1]) <= 0.45 && std::abs(shift[2]) <= 0.45;
+  if(!internal::is_orthonormal_right_handed(axes) || !shift_within) {
     report.status = Error_code::INVALID_PARAMETER;
-    report.message = "the grid's axes are not orthonormal and right-handed, or its shift is beyond 0.45 cell";
+    report.message = shift_within ? "the grid's axes are not orthonormal and right-handed" : "the grid's shift is beyond 0.45 cell";
     return Polycube({});
   }
   report.axes = axes;
