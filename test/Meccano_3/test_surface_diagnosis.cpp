@@ -359,6 +359,14 @@ TEST(SurfaceDiagnosis, LengthsBeyondTheFileRefusedBeforeReading)
   const Surface_diagnosis wrapped = diagnose_bytes("wrapped.ply", "ply\nformat ascii 1.0\nelement ve -1e-x 0\nend_header\n");
   EXPECT_EQ(wrapped.status, Error_code::UNREADABLE_INPUT) << wrapped.message;
   EXPECT_NE(wrapped.message.find("its header announces -1 ve elements"), std::string::npos) << wrapped.message;
+  // A list length of an integer type written as a float: the reader takes its integer part, 368
+  // million, and would allocate and loop over it (the fuzzer's, with the list on the vertices).
+  const Surface_diagnosis glued_length = diagnose_bytes(
+    "glued_length.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float y\nproperty list int32 int i\nend_header\n"
+                        "94e-9 0\n929776480e-9 368124552e-9 0\n");
+  EXPECT_EQ(glued_length.status, Error_code::UNREADABLE_INPUT) << glued_length.message;
+  EXPECT_NE(glued_length.message.find("vertex 1's list length \"368124552e-9\" is not an integer"), std::string::npos)
+    << glued_length.message;
   const Surface_diagnosis counts = diagnose_bytes("counts.off", binary_off(false, 3, 100000000));
   EXPECT_NE(counts.message.find("its header announces 100000000 points, 4 faces, more than its"), std::string::npos) << counts.message;
   for(const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"})

@@ -302,6 +302,7 @@ struct Ply_property
   int bytes = 0;       // of a scalar, or of a list's items (0: a type the reader refuses)
   int count_bytes = 0; // of a list's length; 0 for a scalar
   bool signed_count = false;
+  bool integer_count = false; // a list's length of an integer type
 };
 struct Ply_header
 {
@@ -365,6 +366,7 @@ inline bool read_ply_header(std::istream& in, Ply_header& h, std::string& why)
         fields >> count_type >> item_type;
         p.count_bytes = ply_type_bytes(count_type);
         p.signed_count = count_type.find('u') == std::string::npos;
+        p.integer_count = count_type.find("float") == std::string::npos && count_type != "double";
         p.bytes = p.count_bytes ? ply_type_bytes(item_type) : 0;
       } else {
         p.bytes = ply_type_bytes(type);
@@ -406,6 +408,15 @@ inline bool ply_records_fit(std::istream& in, const Ply_header& h, std::uintmax_
         } else {
           if(!(in >> token)) return true;
           if(p.count_bytes) n = std::strtod(token.c_str(), nullptr);
+          // The reader's `>>` of an integer stops at the first character that is not a digit: it
+          // reads "368124552e-9" as 368124552, and what follows fails the next reads, whose values
+          // it then takes as they were (the fuzzer's: a list of 368 million). So an integer length
+          // must be written as one.
+          const std::size_t sign = token[0] == '-' || token[0] == '+';
+          if(p.integer_count && (token.size() == sign || token.find_first_not_of("0123456789", sign) != std::string::npos)) {
+            why = h.names[e] + " " + count_text(k) + "'s list length \"" + token.substr(0, 40) + "\" is not an integer";
+            return false;
+          }
         }
         if(p.count_bytes == 0) {
           if(binary) in.ignore(p.bytes);
