@@ -9,9 +9,11 @@
 // the charts of that polycube (partition_surface_onto_polycube()), or of the polycubes on the grid
 // moved by three fixed fractions of a cell, then at twice the resolution, and so on up to N, until
 // it is: the resolution, the shift (0 to 3), charts, triangles and seconds of the first success, or
-// the reason of the last failure.
+// the reason of the last failure; and then the charts mapped onto their squares (Cube_surface_map):
+// the smallest parameter triangle's area (a square's is 1) and the seconds, or why not.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/Meccano_placement.h>
 #include <CGAL/Meccano_3/Polycube_surface_partition.h>
 #include <CGAL/Meccano_3/Surface_partition.h>
@@ -44,8 +46,8 @@ int main(int argc, char** argv)
     }
   }
   std::printf("| model | genus | status | resolution | cells (inside, cut off, added) | polycube genus | rectangles | seconds |%s\n",
-              partition ? " partition |" : "");
-  std::printf("|---|---|---|---|---|---|---|---|%s\n", partition ? "---|" : "");
+              partition ? " partition | face maps |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|%s\n", partition ? "---|---|" : "");
   int failures = 0;
   for(int a = first; a < argc; ++a) {
     Mesh surface;
@@ -84,8 +86,15 @@ int main(int argc, char** argv)
           if(at.status != M3::Error_code::SUCCESS) continue;
           M3::Polycube_partition charts;
           p = M3::partition_surface_onto_polycube(points, triangles, finer, {at.axes, at.origin, at.cell_size}, charts);
-          if(p.status == M3::Error_code::SUCCESS)
-            std::printf(" %d, shift %zu: %zu charts, %zu triangles, %.2f s |", n, k, p.charts, p.triangles, p.seconds);
+          if(p.status != M3::Error_code::SUCCESS) continue;
+          std::printf(" %d, shift %zu: %zu charts, %zu triangles, %.2f s |", n, k, p.charts, p.triangles, p.seconds);
+          M3::Cube_surface_map<CGAL::Epick> map;
+          const M3::Face_map_report m = map.build(finer, charts);
+          if(m.status == M3::Error_code::SUCCESS)
+            std::printf(" mapped, min area %.2g, %.2f s |", m.min_parameter_area, m.seconds);
+          else
+            std::printf(" %s: %s |", M3::error_name(m.status), m.message.c_str());
+          failures += m.status != M3::Error_code::SUCCESS;
         }
       if(p.status != M3::Error_code::SUCCESS) std::printf(" %s: %s |", M3::error_name(p.status), p.message.c_str());
       failures += p.status != M3::Error_code::SUCCESS;

@@ -6,12 +6,14 @@
 
 #include "meccano_test_data.h"
 #include "nested_mesh_checks.h"
+#include "stress_shapes.h"
 
 #include <CGAL/Meccano_3/Cube_surface_map.h>
 #include <CGAL/Meccano_3/Meccano_placement.h>
 #include <CGAL/Meccano_3/Surface_partition.h>
 #include <CGAL/Meccano_3/internal/distance_to_triangle.h>
 #include <CGAL/Meccano_3/refine_to_surface.h>
+#include <CGAL/Meccano_3/voxel_polycube.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 
 #include <gtest/gtest.h>
@@ -119,6 +121,35 @@ TEST(RefineToSurface, CriterionHoldsOnEveryBoundaryFace)
       EXPECT_EQ(wedges, 0u);
     }
   }
+}
+
+// A torus's polycube (8 cells across, its grid moved so that the surface gets its charts) refined
+// until its boundary's image approximates the torus: the criterion holds on every boundary face of
+// every square, and the mesh conforms. (By the geometric measure: the charts' maps distort so much
+// that the parametric one takes millions of tetrahedra; see the benchmarks' history.)
+TEST(RefineToSurface, CriterionHoldsOnAPolycube)
+{
+  const Mesh surface = surface_of(torus(2., 0.5, 64, 24));
+  const Arrays a = arrays_of(surface);
+  M3::Voxel_polycube_report voxels;
+  const M3::Polycube polycube = M3::voxel_polycube(surface, voxels, 8, 8, {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, {0.31, 0.17, 0.43});
+  ASSERT_EQ(voxels.status, M3::Error_code::SUCCESS) << voxels.message;
+  M3::Polycube_partition partition;
+  const auto charts = M3::partition_surface_onto_polycube(a.points, a.triangles, polycube, {voxels.axes, voxels.origin, voxels.cell_size}, partition);
+  ASSERT_EQ(charts.status, M3::Error_code::SUCCESS) << charts.message;
+  M3::Cube_surface_map<K> map;
+  ASSERT_EQ(map.build(polycube, partition).status, M3::Error_code::SUCCESS);
+  Nested_mesh mesh(polycube);
+  M3::Surface_refinement_options options;
+  options.tolerance = 0.002 * M3::internal::box_diagonal(CGAL::Polygon_mesh_processing::bbox(surface));
+  options.measure = M3::Surface_error::GEOMETRIC;
+  const M3::Surface_refinement_report report = M3::refine_to_surface(mesh, map, options);
+  ASSERT_EQ(report.status, M3::Error_code::SUCCESS) << report.message;
+  EXPECT_LE(report.max_error, options.tolerance);
+  EXPECT_GT(report.boundary_faces, 2 * polycube.boundary().size()); // refined: the roots have two per square
+  // The volumes of tetrahedra dozens of levels deep sum exactly only to rounding.
+  expect_conforming(mesh, false, &polycube);
+  expect_within(mesh, map, options.tolerance, options.measure);
 }
 
 TEST(RefineToSurface, ParametricMeasureRefinesMore)

@@ -557,9 +557,79 @@ void expect_polycube_charts(const Mesh& surface, const M3::Polycube& polycube, c
   EXPECT_EQ(broken, 0u);
 }
 
+// The charts mapped onto their squares: every parameter triangle in its chart's square and
+// positively oriented there, the squares tiled, the two charts along a polycube edge meeting on it,
+// and phi both ways at the vertices and at random points of random squares.
+void expect_polycube_map(const M3::Polycube& polycube, const M3::Polycube_partition& partition, const std::string& name)
+{
+  M3::Cube_surface_map<K> map;
+  const M3::Face_map_report maps = map.build(polycube, partition);
+  ASSERT_EQ(maps.status, M3::Error_code::SUCCESS) << name << ": " << maps.message;
+  EXPECT_EQ(maps.non_positive_triangles, 0u) << name;
+  EXPECT_GT(maps.min_parameter_area, 0.) << name;
+  EXPECT_LT(maps.max_area_defect, 1e-9) << name << ": each chart's parameter triangles tile its unit square";
+  EXPECT_LT(maps.border_discrepancy, 1e-12) << name;
+  EXPECT_EQ(std::accumulate(maps.patch_triangles.begin(), maps.patch_triangles.end(), std::size_t(0)), partition.triangles.size());
+  const auto& squares = polycube.boundary();
+  const auto& cube = map.cube_points();
+  auto in_square = [&](std::uint32_t q, const Vec3& c) {
+    const M3::Polycube::Square& s = squares[q];
+    const int axis = M3::normal_axis(s.face);
+    bool inside = c[axis] == s.cell[axis] + M3::face_coordinate(s.face);
+    for(int a = 0; a < 3; ++a)
+      if(a != axis) inside = inside && c[a] >= s.cell[a] && c[a] <= s.cell[a] + 1;
+    return inside;
+  };
+  Triangle_surface adjacency;
+  adjacency.points = map.surface_points();
+  adjacency.triangles = map.triangles();
+  ASSERT_TRUE(adjacency.build_adjacency());
+  std::size_t outside = 0, off_edge = 0, wrong_face = 0;
+  for(std::uint32_t t = 0; t < partition.triangles.size(); ++t) {
+    wrong_face += map.patches()[t] != int(squares[partition.chart[t]].face);
+    for(std::uint32_t v : partition.triangles[t]) outside += !in_square(partition.chart[t], cube[v]);
+  }
+  for(std::uint32_t h = 0; h < adjacency.opposite.size(); ++h) {
+    const std::uint32_t q = partition.chart[h / 3], r = partition.chart[adjacency.opposite[h] / 3];
+    if(q != r)
+      for(std::uint32_t v : {adjacency.source(h), adjacency.target(h)}) off_edge += !in_square(q, cube[v]) || !in_square(r, cube[v]);
+  }
+  EXPECT_EQ(wrong_face, 0u) << name;
+  EXPECT_EQ(outside, 0u) << name << ": every vertex of a chart in its square";
+  EXPECT_EQ(off_edge, 0u) << name << ": the charts along a border meet on their squares' common edge";
+
+  double scale = 0, worst_forward = 0, worst_inverse = 0, worst_round_trip = 0;
+  for(const auto& p : map.surface_points()) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  for(std::uint32_t t = 0; t < partition.triangles.size(); t += 7) {
+    const std::uint32_t v = partition.triangles[t][t % 3];
+    worst_forward = std::max(worst_forward, norm(map.to_surface(map.patches()[t], cube[v]) - map.surface_points()[v]));
+    const auto& q = map.surface_points()[v];
+    worst_inverse = std::max(worst_inverse, norm(map.to_cube(Point(q[0], q[1], q[2])).point - cube[v]));
+  }
+  EXPECT_LT(worst_forward, 1e-9 * scale) << name;
+  EXPECT_LT(worst_inverse, 1e-9) << name;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(0.01, 0.99);
+  for(int k = 0; k < 300; ++k) {
+    const M3::Polycube::Square& s = squares[random() % squares.size()];
+    const int axis = M3::normal_axis(s.face);
+    Vec3 c;
+    for(int a = 0; a < 3; ++a) c[a] = a == axis ? s.cell[a] + M3::face_coordinate(s.face) : s.cell[a] + unit(random);
+    const auto p = map.to_surface(int(s.face), c);
+    const M3::Cube_point back = map.to_cube(Point(p[0], p[1], p[2]));
+    worst_round_trip = std::max(worst_round_trip, norm(back.point - c));
+    EXPECT_EQ(back.face, int(s.face)) << name;
+  }
+  EXPECT_LT(worst_round_trip, 1e-6) << name;
+  // Against another polycube (one cell: charts beyond its six squares), refused, and nothing kept.
+  const M3::Face_map_report other = map.build(M3::Polycube::block({1, 1, 1}), partition);
+  EXPECT_EQ(other.status, M3::Error_code::INVALID_PARAMETER) << name;
+  EXPECT_TRUE(map.cube_points().empty() && map.triangles().empty()) << name;
+}
+
 // Generated solids of genus 1 to 3 against their voxel polycubes of 8 to 32 cells on four grids
-// (centred on the box, and moved by fractions of a cell): each result either valid charts, the same
-// bit for bit twice, or a failure that says why and gives nothing. The torus gets its charts at 8
+// (centred on the box, and moved by fractions of a cell): each result either valid charts, mapped
+// onto their squares and the same bit for bit twice, or a failure that says why and gives nothing. The torus gets its charts at 8
 // on the second grid (118 charts) and at 32 on the first; the others do not yet on any of these
 // (see the benchmarks' history).
 TEST(PolycubeSurfacePartition, ChartsOfSolidsOfAnyGenus)
@@ -600,6 +670,7 @@ TEST(PolycubeSurfacePartition, ChartsOfSolidsOfAnyGenus)
       EXPECT_EQ(report.charts, polycube.boundary().size()) << at;
       EXPECT_EQ(report.pieces, partition.corner_points.size()) << at;
       expect_polycube_charts(surface, polycube, partition);
+      expect_polycube_map(polycube, partition, at);
       M3::partition_surface_onto_polycube(points, triangles, polycube, grid, again);
       EXPECT_TRUE(again.points == partition.points && again.triangles == partition.triangles && again.chart == partition.chart &&
                   again.corners == partition.corners) << at;

@@ -1,9 +1,10 @@
 // Copyright (c) 2026 The Meccano_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The bijection phi between the boundary of the unit cube [0,1]^3 and the solid's surface: each patch
-// of a cube-compatible partition is mapped onto its cube face by Floater's mean value parameterization
-// (CGAL Surface_mesh_parameterization), with its border on the square by chord length, side by side.
+// The bijection phi between the boundary of the unit cube [0,1]^3 (or of a polycube) and the solid's
+// surface: each patch of a cube-compatible partition (each chart of a polycube's) is mapped onto its
+// cube face (its square) by Floater's mean value parameterization (CGAL Surface_mesh_parameterization),
+// with its border on the square by chord length, side by side.
 
 #ifndef CGAL_MECCANO_3_CUBE_SURFACE_MAP_H
 #define CGAL_MECCANO_3_CUBE_SURFACE_MAP_H
@@ -11,6 +12,8 @@
 #include <CGAL/license/Meccano_3.h>
 
 #include <CGAL/Meccano_3/Meccano_result.h>
+#include <CGAL/Meccano_3/Polycube.h>
+#include <CGAL/Meccano_3/Polycube_surface_partition.h>
 #include <CGAL/Meccano_3/Surface_partition.h>
 #include <CGAL/Meccano_3/internal/cube_topology.h>
 #include <CGAL/Meccano_3/internal/vec3.h>
@@ -34,6 +37,7 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -104,9 +108,12 @@ struct Cube_point
 /// \ingroup PkgMeccano3Stages
 /// The bijection between the boundary of [0,1]^3 and a surface partitioned into six patches, piecewise
 /// linear on the (refined) surface triangulation: every vertex has a point on the cube and the
-/// triangles of each patch tile its face. Queries go both ways: `to_surface()` locates a cube point in
-/// its face's parameter triangulation (a walk from a hint, or an AABB tree of the flattened surface),
-/// `to_cube()` finds the closest surface point (an AABB tree) and interpolates.
+/// triangles of each patch tile its face. Built from a partition onto a polycube instead, it is the
+/// bijection between the polycube's boundary (in its grid's coordinates) and the surface, each chart
+/// tiling its square; a face id is then a direction, the charts' squares of that normal. Queries go
+/// both ways: `to_surface()` locates a cube point in its face's parameter triangulation (a walk from a
+/// hint, or an AABB tree of the flattened surface), `to_cube()` finds the closest surface point (an
+/// AABB tree) and interpolates.
 ///
 /// \tparam K a CGAL kernel of double coordinates, `Exact_predicates_inexact_constructions_kernel` (the one
 ///         the package uses and tests): the map computes in doubles, K gives the types of its search trees
@@ -126,23 +133,69 @@ public:
   /// the map is empty.
   Face_map_report build(const Surface_partition& partition)
   {
+    using namespace internal;
     const auto start = std::chrono::steady_clock::now();
-    Face_map_report report;
-    points_ = partition.points;
-    triangles_ = partition.triangles;
+    start_build(partition.points, partition.triangles);
     patch_ = partition.patch;
-    cube_.assign(points_.size(), Point{0., 0., 0.});
-    set_borders(partition, report);
-    if(report.status == Error_code::SUCCESS) map_patches(partition, report);
-    if(report.status == Error_code::SUCCESS) check(report);
-    if(report.status != Error_code::SUCCESS) {
-      clear();
-    } else {
-      build_queries();
-      report.message = "six patches mapped one-to-one onto their faces";
+    chart_.resize(patch_.size());
+    for(std::size_t t = 0; t < patch_.size(); ++t) chart_[t] = patch_[t] - 1u;
+    const auto& edges = cube_edges();
+    for(int k = 0; k < 12; ++k)
+      set_border(partition.borders[k], corner_point(edges[k].corner[0]), corner_point(edges[k].corner[1]));
+    std::vector<Chart> charts(6);
+    for(int f = 1; f <= 6; ++f) {
+      Chart& chart = charts[f - 1];
+      chart.face = f;
+      chart.plane = face_side(f);
+      chart.name = "patch " + std::to_string(f);
+      for(int c = 0; c < 8; ++c) {
+        const auto faces = corner_faces(c);
+        if(std::find(faces.begin(), faces.end(), f) != faces.end()) chart.corners.push_back({partition.corners[c], corner_point(c)});
+      }
     }
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return report;
+    return finish_build(charts, "six patches mapped one-to-one onto their faces", start);
+  }
+
+  /// Maps each chart of `partition` (a partition of a surface onto `polycube`'s boundary) onto its
+  /// square: the cube points are then the polycube's grid coordinates, and a triangle's face id is the
+  /// direction of its square's outward normal. The border paths are laid on the polycube's edges by
+  /// chord length, so the two charts along an edge agree. Returns the status with the figures
+  /// (`INVALID_PARAMETER` for a partition that is not one onto `polycube`); on failure the map is
+  /// empty.
+  Face_map_report build(const Polycube& polycube, const Polycube_partition& partition)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const auto& squares = polycube.boundary();
+    if(!is_partition_onto(polycube, partition)) {
+      clear();
+      Face_map_report report;
+      report.status = Error_code::INVALID_PARAMETER;
+      report.message = "the partition is not one onto this polycube's boundary";
+      return report;
+    }
+    start_build(partition.points, partition.triangles);
+    chart_ = partition.chart;
+    patch_.resize(chart_.size());
+    for(std::size_t t = 0; t < chart_.size(); ++t) patch_[t] = std::uint8_t(squares[chart_[t]].face);
+    auto grid_point = [](const Polycube::Cell& c) { return Point{double(c[0]), double(c[1]), double(c[2])}; };
+    for(const Polycube_partition::Border& b : partition.borders) {
+      Polycube::Cell to = b.from;
+      ++to[b.axis];
+      set_border(b.path, grid_point(b.from), grid_point(to));
+    }
+    std::vector<Chart> charts(squares.size());
+    for(std::size_t s = 0; s < squares.size(); ++s) {
+      const Polycube::Square& square = squares[s];
+      Chart& chart = charts[s];
+      chart.face = int(square.face);
+      chart.plane = square.cell[normal_axis(square.face)] + face_coordinate(square.face);
+      chart.name = "chart " + std::to_string(s);
+      for(const Polycube::Cell& c : Polycube::square_corners(square)) {
+        const auto at = std::lower_bound(partition.corner_points.begin(), partition.corner_points.end(), c, Polycube::by_z_y_x);
+        chart.corners.push_back({partition.corners[std::size_t(at - partition.corner_points.begin())], grid_point(c)});
+      }
+    }
+    return finish_build(charts, std::to_string(squares.size()) + " charts mapped one-to-one onto their squares", start);
   }
 
   void clear()
@@ -151,6 +204,7 @@ public:
     cube_.clear();
     triangles_.clear();
     patch_.clear();
+    chart_.clear();
     tree_.reset();
     for(auto& tree : flat_trees_) tree.reset();
   }
@@ -316,10 +370,11 @@ public:
     using namespace internal;
     const int a1 = face_plane_axis(face, 0), a2 = face_plane_axis(face, 1);
     auto cross2 = [&](const Point& p, const Point& q, const Point& r) { return face_orient(face, p, q, r); };
-    // Along the face's border (a cube edge) the crossings are the map's vertices on the segment, where
-    // a walk would stop at the first one: they are found as the vertices "in" the flat triangle (a, b, a).
+    // Along the face's border (a cube edge, a polycube's grid line) the crossings are the map's
+    // vertices on the segment, where a walk would stop at the first one: they are found as the
+    // vertices "in" the flat triangle (a, b, a).
     for(int axis : {a1, a2})
-      if(a[axis] == b[axis] && (a[axis] == 0. || a[axis] == 1.)) {
+      if(a[axis] == b[axis] && a[axis] == std::round(a[axis])) {
         const int other = axis == a1 ? a2 : a1;
         for_each_vertex_in(face, a, b, a, hint, [&](Index v) {
           const Point& p = cube_[v];
@@ -495,42 +550,96 @@ private:
     return false;
   }
 
-  // The points of the border vertices, by chord length along each cube edge: computed once per
-  // edge, so both patches that share it agree exactly.
-  void set_borders(const Surface_partition& partition, Face_map_report&)
+  // Whether the partition's charts, corners and borders are those of the polycube's boundary (what
+  // the map reads of them: the map checks the rest).
+  static bool is_partition_onto(const Polycube& polycube, const Polycube_partition& p)
+  {
+    if(p.chart.size() != p.triangles.size() || p.corners.size() != p.corner_points.size() ||
+       !std::is_sorted(p.corner_points.begin(), p.corner_points.end(), Polycube::by_z_y_x))
+      return false;
+    for(const auto& t : p.triangles)
+      for(std::uint32_t v : t)
+        if(v >= p.points.size()) return false;
+    for(std::uint32_t c : p.chart)
+      if(c >= polycube.boundary().size()) return false;
+    for(std::uint32_t v : p.corners)
+      if(v >= p.points.size()) return false;
+    for(const auto& b : p.borders)
+      for(std::uint32_t v : b.path)
+        if(v >= p.points.size() || b.axis < 0 || b.axis > 2) return false;
+    for(const Polycube::Square& s : polycube.boundary())
+      for(const Polycube::Cell& c : Polycube::square_corners(s))
+        if(!std::binary_search(p.corner_points.begin(), p.corner_points.end(), c, Polycube::by_z_y_x)) return false;
+    return true;
+  }
+
+  // A disk of the surface and the square it maps onto: the square's plane (`face`'s normal
+  // coordinate `plane`) and its four corners, each a surface vertex and its cube point.
+  struct Chart
+  {
+    int face = 0;
+    double plane = 0;
+    std::string name;
+    std::vector<std::pair<Index, Point>> corners;
+    std::vector<Index> triangles;
+  };
+
+  void start_build(const std::vector<Point>& points, const std::vector<std::array<Index, 3>>& triangles)
+  {
+    points_ = points;
+    triangles_ = triangles;
+    cube_.assign(points_.size(), Point{0., 0., 0.});
+    border_.assign(points_.size(), 0);
+  }
+
+  Face_map_report finish_build(std::vector<Chart>& charts, const std::string& success,
+                               std::chrono::steady_clock::time_point start)
+  {
+    Face_map_report report;
+    for(Index t = 0; t < triangles_.size(); ++t)
+      if(chart_[t] < charts.size()) charts[chart_[t]].triangles.push_back(t);
+    map_charts(charts, report);
+    if(report.status == Error_code::SUCCESS) check(charts.size(), report);
+    if(report.status != Error_code::SUCCESS) {
+      clear();
+    } else {
+      build_queries();
+      report.message = success;
+    }
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  }
+
+  // The points of a border path's vertices, by chord length from `c0` to `c1`: computed once per
+  // border, so both charts that share it agree exactly.
+  void set_border(const std::vector<Index>& path, const Point& c0, const Point& c1)
   {
     using namespace internal;
-    border_.assign(points_.size(), 0);
-    const auto& edges = cube_edges();
-    for(int k = 0; k < 12; ++k) {
-      const auto& path = partition.borders[k];
-      std::vector<double> length(path.size(), 0.);
-      for(std::size_t i = 1; i < path.size(); ++i)
-        length[i] = length[i - 1] + norm(points_[path[i]] - points_[path[i - 1]]);
-      const Vec3 c0 = corner_point(edges[k].corner[0]), c1 = corner_point(edges[k].corner[1]);
-      for(std::size_t i = 0; i < path.size(); ++i) {
-        const double t = i + 1 == path.size() ? 1. : length[i] / length.back();
-        cube_[path[i]] = c0 + t * (c1 - c0);
-        border_[path[i]] = 1;
-      }
+    std::vector<double> length(path.size(), 0.);
+    for(std::size_t i = 1; i < path.size(); ++i) length[i] = length[i - 1] + norm(points_[path[i]] - points_[path[i - 1]]);
+    for(std::size_t i = 0; i < path.size(); ++i) {
+      const double t = i + 1 == path.size() ? 1. : length[i] / length.back();
+      cube_[path[i]] = c0 + t * (c1 - c0);
+      border_[path[i]] = 1;
     }
   }
 
-  // The six patches are independent (each writes the cube points of its inner vertices): mapped in
-  // parallel, their figures gathered in face order.
-  void map_patches(const Surface_partition& partition, Face_map_report& report)
+  // The charts are independent (each writes the cube points of its inner vertices): mapped in
+  // parallel, their figures gathered in chart order, by face.
+  void map_charts(const std::vector<Chart>& charts, Face_map_report& report)
   {
-    std::array<Face_map_report, 6> patch_reports;
-    auto map_one = [&](int f) { map_patch(partition, f, patch_reports[f - 1]); };
+    std::vector<Face_map_report> chart_reports(charts.size());
+    auto map_one = [&](std::size_t c) { map_chart(charts[c], chart_reports[c]); };
 #ifdef CGAL_LINKED_WITH_TBB
-    tbb::parallel_for(1, 7, map_one);
+    tbb::parallel_for(std::size_t(0), charts.size(), map_one);
 #else
-    for(int f = 1; f <= 6; ++f) map_one(f);
+    for(std::size_t c = 0; c < charts.size(); ++c) map_one(c);
 #endif
-    for(int f = 1; f <= 6; ++f) {
-      const Face_map_report& r = patch_reports[f - 1];
-      report.patch_vertices[f - 1] = r.patch_vertices[f - 1];
-      report.patch_triangles[f - 1] = r.patch_triangles[f - 1];
+    for(std::size_t c = 0; c < charts.size(); ++c) {
+      const Face_map_report& r = chart_reports[c];
+      const int f = charts[c].face - 1;
+      report.patch_vertices[f] += r.patch_vertices[f];
+      report.patch_triangles[f] += r.patch_triangles[f];
       report.border_discrepancy = std::max(report.border_discrepancy, r.border_discrepancy);
       if(r.status != Error_code::SUCCESS && report.status == Error_code::SUCCESS) {
         report.status = r.status;
@@ -541,56 +650,57 @@ private:
 
   using Patch_mesh = CGAL::Surface_mesh<typename K::Point_3>;
 
-  // The triangles of patch f as a mesh of their own; `global` gives each of its vertices' index in
-  // the surface. False if they do not make a manifold surface.
-  bool patch_mesh(int f, Patch_mesh& mesh, std::vector<Index>& global) const
+  // The chart's triangles as a mesh of their own; `global` gives each of its vertices' index in the
+  // surface. False if they do not make a manifold surface.
+  bool chart_mesh(const Chart& chart, Patch_mesh& mesh, std::vector<Index>& global) const
   {
     using vertex_descriptor = typename Patch_mesh::Vertex_index;
-    std::vector<vertex_descriptor> local(points_.size(), vertex_descriptor());
-    for(Index t = 0; t < triangles_.size(); ++t) {
-      if(patch_[t] != f) continue;
+    std::unordered_map<Index, vertex_descriptor> local;
+    for(Index t : chart.triangles) {
       std::array<vertex_descriptor, 3> v;
       for(int i = 0; i < 3; ++i) {
         const Index g = triangles_[t][i];
-        if(local[g] == vertex_descriptor()) {
-          local[g] = mesh.add_vertex(typename K::Point_3(points_[g][0], points_[g][1], points_[g][2]));
+        const auto inserted = local.insert({g, vertex_descriptor()});
+        if(inserted.second) {
+          inserted.first->second = mesh.add_vertex(typename K::Point_3(points_[g][0], points_[g][1], points_[g][2]));
           global.push_back(g);
         }
-        v[i] = local[g];
+        v[i] = inserted.first->second;
       }
       if(mesh.add_face(v[0], v[1], v[2]) == Patch_mesh::null_face()) return false;
     }
     return true;
   }
 
-  // The partition's corners on the patch's border, in the order of its border cycle, and their ids.
-  static void border_corners(const Surface_partition& partition, const Patch_mesh& mesh, const std::vector<Index>& global,
+  // The chart's corners on its border, in the order of its border cycle, and their cube points.
+  static void border_corners(const Chart& chart, const Patch_mesh& mesh, const std::vector<Index>& global,
                              typename Patch_mesh::Halfedge_index border,
-                             std::vector<typename Patch_mesh::Vertex_index>& corners, std::vector<int>& corner_ids)
+                             std::vector<typename Patch_mesh::Vertex_index>& corners, std::vector<Point>& corner_points)
   {
     for(auto h : CGAL::halfedges_around_face(border, mesh)) {
       const Index g = global[mesh.source(h)];
-      for(int c = 0; c < 8; ++c)
-        if(partition.corners[c] == g) {
+      for(const auto& [vertex, point] : chart.corners)
+        if(vertex == g) {
           corners.push_back(mesh.source(h));
-          corner_ids.push_back(c);
+          corner_points.push_back(point);
         }
     }
   }
 
-  void map_patch(const Surface_partition& partition, int f, Face_map_report& report)
+  void map_chart(const Chart& chart, Face_map_report& report)
   {
     namespace SMP = CGAL::Surface_mesh_parameterization;
     using namespace internal;
     using Mesh = Patch_mesh;
     using vertex_descriptor = typename Mesh::Vertex_index;
+    const int f = chart.face;
+    auto fail = [&](const std::string& why) {
+      report.status = Error_code::FACE_MAP_FAILED;
+      report.message = chart.name + why;
+    };
     Mesh mesh;
     std::vector<Index> global;
-    if(!patch_mesh(f, mesh, global)) {
-      report.status = Error_code::FACE_MAP_FAILED;
-      report.message = "patch " + std::to_string(f) + " is not a manifold surface";
-      return;
-    }
+    if(!chart_mesh(chart, mesh, global)) return fail(" is not a manifold surface");
     report.patch_vertices[f - 1] = num_vertices(mesh);
     report.patch_triangles[f - 1] = num_faces(mesh);
 
@@ -601,45 +711,32 @@ private:
         break;
       }
     std::vector<vertex_descriptor> corners;
-    std::vector<int> corner_ids;
-    border_corners(partition, mesh, global, border, corners, corner_ids);
-    if(corners.size() != 4) {
-      report.status = Error_code::FACE_MAP_FAILED;
-      report.message = "patch " + std::to_string(f) + " has " + std::to_string(corners.size()) +
-                       " corners on its border instead of 4";
-      return;
-    }
+    std::vector<Point> corner_points;
+    border_corners(chart, mesh, global, border, corners, corner_points);
+    if(corners.size() != 4) return fail(" has " + std::to_string(corners.size()) + " corners on its border instead of 4");
 
     using Border = SMP::Square_border_arc_length_parameterizer_3<Mesh>;
     using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border, Sparse_lu_factored_once>;
     auto uv = mesh.template add_property_map<vertex_descriptor, typename K::Point_2>("v:uv").first;
     const SMP::Error_code status =
       SMP::parameterize(mesh, Parameterizer(Border(corners[0], corners[1], corners[2], corners[3])), border, uv);
-    if(status != SMP::OK) {
-      report.status = Error_code::FACE_MAP_FAILED;
-      report.message = "patch " + std::to_string(f) + ": " + SMP::get_error_message(status);
-      return;
-    }
+    if(status != SMP::OK) return fail(std::string(": ") + SMP::get_error_message(status));
 
-    // The unit square onto the face: each corner's (u, v) is one of the square's corners.
+    // The unit square onto the chart's square: each corner's (u, v) is one of the square's corners.
     Vec3 at[2][2];
     bool placed[2][2] = {{false, false}, {false, false}};
     for(std::size_t i = 0; i < 4; ++i) {
       const auto p = get(uv, corners[i]);
       const int u = p.x() > 0.5, v = p.y() > 0.5;
-      at[u][v] = corner_point(corner_ids[i]);
+      at[u][v] = corner_points[i];
       placed[u][v] = true;
     }
     const Vec3 origin = at[0][0], du = at[1][0] - at[0][0], dv = at[0][1] - at[0][0];
     const bool square = placed[0][0] && placed[1][0] && placed[0][1] && placed[1][1] &&
                         std::abs(dot(du, du) - 1) + std::abs(dot(dv, dv) - 1) + std::abs(dot(du, dv)) == 0 &&
-                        at[1][1] == origin + du + dv && origin[face_axis(f)] == face_side(f) &&
+                        at[1][1] == origin + du + dv && origin[face_axis(f)] == chart.plane &&
                         du[face_axis(f)] == 0 && dv[face_axis(f)] == 0;
-    if(!square) {
-      report.status = Error_code::FACE_MAP_FAILED;
-      report.message = "patch " + std::to_string(f) + ": its corners are not those of its cube face";
-      return;
-    }
+    if(!square) return fail(": its corners are not those of its square");
     for(vertex_descriptor v : mesh.vertices()) {
       const auto p = get(uv, v);
       const Vec3 c = origin + CGAL::to_double(p.x()) * du + CGAL::to_double(p.y()) * dv;
@@ -653,12 +750,12 @@ private:
     }
   }
 
-  // Every parameter triangle positively oriented on its face, and the six triangulations tiling the
-  // six squares: positive areas that sum to 1 per face, with the borders fixed on the squares' sides.
-  void check(Face_map_report& report) const
+  // Every parameter triangle positively oriented on its face, and the charts' triangulations tiling
+  // their unit squares: positive areas that sum to 1 per chart, with the borders fixed on the squares' sides.
+  void check(std::size_t charts, Face_map_report& report) const
   {
     using namespace internal;
-    std::array<double, 6> area{};
+    std::vector<double> area(charts, 0.);
     report.min_parameter_area = INFINITY;
     for(Index t = 0; t < triangles_.size(); ++t) {
       const int f = patch_[t];
@@ -667,7 +764,7 @@ private:
       const double a = 0.5 * dot(n, face_normal(f));
       if(!(a > 0)) ++report.non_positive_triangles;
       report.min_parameter_area = std::min(report.min_parameter_area, a);
-      area[f - 1] += a;
+      area[chart_[t]] += a;
     }
     for(double a : area) report.max_area_defect = std::max(report.max_area_defect, std::abs(1. - a));
     if(report.non_positive_triangles > 0 || report.max_area_defect > 1e-9) {
@@ -715,6 +812,7 @@ private:
   std::vector<Point> points_, cube_;
   std::vector<std::array<Index, 3>> triangles_;
   std::vector<std::uint8_t> patch_;
+  std::vector<Index> chart_; // per triangle, its chart (the cube's: its face id - 1)
   std::vector<char> border_;
   std::vector<Index> neighbor_; // per halfedge, the triangle across it
   std::vector<typename K::Triangle_3> triangle_3_;

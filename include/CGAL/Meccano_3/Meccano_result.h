@@ -250,6 +250,7 @@ struct Polycube_partition_report
   std::size_t charts = 0;  ///< one per boundary square
   std::size_t borders = 0; ///< one per boundary edge
   int split_rounds = 0;    ///< of edge splits in pieces too small for their spokes
+  std::size_t split_edges = 0; ///< edges inside a chart with both ends on one border, split (the map would flatten them)
   double seconds = 0;
 };
 
@@ -293,11 +294,11 @@ struct Face_map_report
 {
   Error_code status = Error_code::SUCCESS;
   std::string message;
-  std::array<std::size_t, 6> patch_vertices{}, patch_triangles{};
+  std::array<std::size_t, 6> patch_vertices{}, patch_triangles{}; ///< by face id - 1 (a polycube's: its charts' sums by normal)
   double border_discrepancy = 0;  ///< largest difference between the two patches' points on a shared border
   std::size_t non_positive_triangles = 0; ///< parameter triangles not positively oriented on their face
   double min_parameter_area = 0;  ///< smallest parameter triangle area (the cube face has area 1)
-  double max_area_defect = 0;     ///< largest |1 - sum of the parameter areas| over the six faces
+  double max_area_defect = 0;     ///< largest |1 - sum of the parameter areas| over the charts (the cube's six faces)
   double seconds = 0;
 };
 

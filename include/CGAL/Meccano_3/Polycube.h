@@ -189,6 +189,15 @@ public:
     return std::tie(a[2], a[1], a[0]) < std::tie(b[2], b[1], b[0]);
   }
 
+  /// The four corners of a boundary square, around it (the first is its lowest).
+  static std::array<Cell, 4> square_corners(const Square& s)
+  {
+    const auto edges = square_edges(s);
+    Cell far = edges[2].first;
+    ++far[edges[2].second];
+    return {edges[0].first, edges[2].first, far, edges[3].first};
+  }
+
   /// The two axes other than `axis`, in increasing order.
   static std::pair<int, int> in_plane_axes(int axis) { return {axis == 0 ? 1 : 0, axis == 2 ? 1 : 2}; }
 
@@ -226,11 +235,7 @@ private:
   {
     std::vector<Cell> points;
     for(const Square& s : boundary_) {
-      const auto edges = square_edges(s); // the far corner ends the last two edges
-      for(const auto& edge : edges) points.push_back(edge.first);
-      Cell far = edges[2].first;
-      ++far[edges[2].second];
-      points.push_back(far);
+      for(const Cell& c : square_corners(s)) points.push_back(c);
     }
     std::sort(points.begin(), points.end(), by_z_y_x);
     points.erase(std::unique(points.begin(), points.end()), points.end());

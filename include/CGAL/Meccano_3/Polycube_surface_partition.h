@@ -726,6 +726,22 @@ struct Piece_arcs
 
 enum class Piece_status { cut, too_small, broken };
 
+// The vertex of `inner` nearest the middle of the path first, inner..., last by length (the first
+// of two as near): the spokes then meet their arc across it where they would run along it to a
+// middle by count among unevenly spaced vertices (and a chart's map squeeze what lies between).
+inline std::uint32_t middle_by_length(const Triangle_surface& s, std::uint32_t first, const std::vector<std::uint32_t>& inner,
+                                      std::uint32_t last)
+{
+  std::vector<double> at(inner.size());
+  double length = 0;
+  for(std::size_t i = 0; i < inner.size(); ++i) at[i] = length += norm(s.points[inner[i]] - s.points[i > 0 ? inner[i - 1] : first]);
+  length += norm(s.points[last] - s.points[inner.back()]);
+  std::size_t best = 0;
+  for(std::size_t i = 1; i < inner.size(); ++i)
+    if(std::abs(2 * at[i] - length) < std::abs(2 * at[best] - length)) best = i;
+  return inner[best];
+}
+
 // The arcs of piece `id`, when it is a disk whose boundary goes from crossing to crossing along
 // arcs each next to one piece. An arc's middle is the same from both sides.
 inline Piece_status piece_arcs(const Triangle_surface& s, const Surface_pieces& pieces, const std::vector<std::uint32_t>& square_of,
@@ -747,9 +763,10 @@ inline Piece_status piece_arcs(const Triangle_surface& s, const Surface_pieces& 
       if(pieces.piece[Triangle_surface::face(s.opposite[arcs.loop[i % n]])] != across) return Piece_status::broken;
       if(i > from) inner.push_back(s.source(arcs.loop[i % n]));
     }
-    if(s.source(arcs.loop[from]) > s.source(arcs.loop[to % n])) std::reverse(inner.begin(), inner.end());
+    std::uint32_t first = s.source(arcs.loop[from]), last = s.source(arcs.loop[to % n]);
+    if(first > last) std::reverse(inner.begin(), inner.end()), std::swap(first, last);
     small = small || inner.empty();
-    arcs.middle.push_back(inner.empty() ? Triangle_surface::none : inner[(inner.size() - 1) / 2]);
+    arcs.middle.push_back(inner.empty() ? Triangle_surface::none : middle_by_length(s, first, inner, last));
     arcs.neighbor.push_back(across);
   }
   return small ? Piece_status::too_small : Piece_status::cut;
@@ -921,6 +938,8 @@ Polycube_partition_report partition_surface_onto_polycube(const PointRange& poin
   report.pieces = pieces.triangles.size();
   report.charts = polycube.boundary().size();
   report.borders = out.borders.size();
+  report.split_edges = internal::split_dividing_edges(ls.s, out.chart, out.borders,
+                                                      [](const Polycube_partition::Border& b) -> const auto& { return b.path; });
   report.triangles = ls.s.triangles.size();
   if(const std::size_t bad = internal::bad_charts(ls.s, polycube, boundary, out))
     return fail(Error_code::PARTITION_FAILED, std::to_string(bad) + " charts are not disks through their square's corners");

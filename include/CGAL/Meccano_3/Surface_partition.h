@@ -490,54 +490,6 @@ inline Partition_check check_partition(const Triangle_surface& s, const std::vec
   return c;
 }
 
-// Splits every interior edge of a patch whose two ends lie on the same side of that patch: such an
-// edge would be mapped onto the side of the square, and its triangles flattened. Returns the count.
-inline std::size_t split_dividing_edges(Triangle_surface& s, std::vector<std::uint8_t>& label,
-                                        const std::array<std::vector<std::uint32_t>, 12>& borders)
-{
-  std::vector<std::uint16_t> sides(s.points.size(), 0); // bit k: on the border path of cube edge k
-  for(int k = 0; k < 12; ++k)
-    for(std::uint32_t v : borders[k]) sides[v] |= std::uint16_t(1u << k);
-  const auto& cube = cube_edges();
-  std::size_t split = 0;
-  for(bool more = true; more;) {
-    // A round splits dividing edges that share no triangle, then rebuilds the adjacency.
-    more = false;
-    std::vector<char> touched(s.triangles.size(), 0);
-    const std::size_t halfedges = 3 * s.triangles.size();
-    for(std::uint32_t h = 0; h < halfedges; ++h) {
-      const std::uint32_t o = s.opposite[h];
-      const std::uint32_t f = Triangle_surface::face(h), g = Triangle_surface::face(o);
-      const std::uint8_t patch = label[f];
-      if(h > o || patch != label[g]) continue;
-      const std::uint32_t u = s.source(h), w = s.target(h);
-      const std::uint16_t common = sides[u] & sides[w];
-      bool dividing = false;
-      for(int k = 0; k < 12 && !dividing; ++k)
-        dividing = (common >> k & 1) && (cube[k].face[0] == patch || cube[k].face[1] == patch);
-      if(!dividing) continue;
-      if(touched[f] || touched[g]) {
-        more = true;
-        continue;
-      }
-      touched[f] = touched[g] = 1;
-      const std::uint32_t x = s.target(Triangle_surface::next(h)), y = s.target(Triangle_surface::next(o));
-      const std::uint32_t m = static_cast<std::uint32_t>(s.points.size());
-      s.points.push_back(0.5 * (s.points[u] + s.points[w]));
-      sides.push_back(0);
-      s.triangles[f] = {u, m, x};
-      s.triangles[g] = {w, m, y};
-      s.triangles.push_back({m, w, x});
-      s.triangles.push_back({m, u, y});
-      label.push_back(patch);
-      label.push_back(patch);
-      ++split;
-    }
-    s.build_adjacency();
-  }
-  return split;
-}
-
 // The shortest edge path from vertex c0 to c1 through the `inside` vertices, along edges of two
 // triangles of the region: `from[v]` is the halfedge that reaches v (none if unreached).
 template <class InRegion>
@@ -825,7 +777,7 @@ Partition_report partition_surface(const PointRange& points, const TriangleRange
     return report;
   }
 
-  report.split_edges = split_dividing_edges(s, label, out.borders);
+  report.split_edges = split_dividing_edges(s, label, out.borders, [](const std::vector<std::uint32_t>& path) -> const auto& { return path; });
   if(report.split_edges > 0) report.check = check_partition(s, label, &out);
   area.resize(s.triangles.size());
   for(std::uint32_t f = 0; f < s.triangles.size(); ++f) area[f] = s.area(f);

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -179,27 +180,45 @@ private:
     points_.resize(map_.cube_points().size());
     next_point_.assign(points_.size(), none);
     first_point_.assign(mesh_.element_index_end(), none);
-    // The boundary faces of the roots (the Kuhn tetrahedra of the meccano's cells), by cube face.
-    std::array<std::vector<Located>, 7> root_faces;
+    // The boundary faces of the roots (the Kuhn tetrahedra of the meccano's cells), by cube face, by
+    // the plane they lie on and by the unit square of their centroid (one group per face of the cube
+    // and of the box, whose points lie in [0,1]^3; one per square of a polycube in its grid).
+    std::map<std::array<long long, 4>, std::vector<Located>> root_faces;
     for(Index e = 0; e < mesh_.number_of_roots(); ++e)
       for(int j = 0; j < 4; ++j)
-        if(const int f = mesh_.boundary_face_id_of_element(e, j)) root_faces[f].push_back({e, j});
+        if(const int f = mesh_.boundary_face_id_of_element(e, j)) {
+          const auto v = face_vertices(e, j);
+          const auto a = mesh_.point(v[0]), b = mesh_.point(v[1]), c = mesh_.point(v[2]);
+          const auto centroid = on_face(f, {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3});
+          root_faces[{f, std::llround(a[face_axis(f)]), std::llround(std::floor(centroid[0])), std::llround(std::floor(centroid[1]))}]
+            .push_back({e, j});
+        }
+    static const std::vector<Located> no_faces;
+    auto faces_at = [&](int f, long long plane, long long u, long long v) -> const std::vector<Located>& {
+      const auto at = root_faces.find({f, plane, u, v});
+      return at == root_faces.end() ? no_faces : at->second;
+    };
     for(Index i = 0; i < points_.size(); ++i) {
       const int f = cube_face_of_point(i);
       const auto p = on_face(f, map_.cube_points()[i]);
+      const long long plane = std::llround(map_.cube_points()[i][face_axis(f)]);
+      const long long u = std::llround(std::floor(p[0])), v = std::llround(std::floor(p[1]));
       double best = -INFINITY;
-      // Among the roots' boundary faces on face f, the one containing p (largest smallest barycentric
-      // coordinate); descend_points() takes it down to the leaves.
-      for(const Located& root : root_faces[f]) {
-        const auto v = face_vertices(root.element, root.face);
-        const auto a = on_face(f, mesh_.point(v[0])), b = on_face(f, mesh_.point(v[1])), c = on_face(f, mesh_.point(v[2]));
-        const double area = orient2(a, b, c);
-        const double score = std::min({orient2(p, b, c) / area, orient2(a, p, c) / area, orient2(a, b, p) / area});
-        if(score > best) {
-          best = score;
-          points_[i] = root;
-        }
-      }
+      // Among the roots' boundary faces on face f, in the squares around the point's (on a side, or
+      // past it by rounding, it may lie in the next), the one containing p (largest smallest
+      // barycentric coordinate); descend_points() takes it down to the leaves.
+      for(long long du : {-1, 0, 1})
+        for(long long dv : {-1, 0, 1})
+          for(const Located& root : faces_at(f, plane, u + du, v + dv)) {
+            const auto w = face_vertices(root.element, root.face);
+            const auto a = on_face(f, mesh_.point(w[0])), b = on_face(f, mesh_.point(w[1])), c = on_face(f, mesh_.point(w[2]));
+            const double area = orient2(a, b, c);
+            const double score = std::min({orient2(p, b, c) / area, orient2(a, p, c) / area, orient2(a, b, p) / area});
+            if(score > best) {
+              best = score;
+              points_[i] = root;
+            }
+          }
       attach(i);
     }
   }
@@ -507,11 +526,11 @@ private:
 } // namespace internal
 
 /// \ingroup PkgMeccano3Stages
-/// Refines `mesh` (the nested mesh of the unit cube) until the image by `map` of its boundary
-/// triangulation approximates the surface within `options.tolerance`, as measured by
-/// `options.measure` (see `Surface_error`): for every boundary face F, at every surface vertex whose
-/// cube point lies in F and where F's edges cross the surface's edges, so that faces with no vertex
-/// inside are judged too.
+/// Refines `mesh` (the meccano's nested mesh in `map`'s coordinates: the unit cube, or a polycube's
+/// grid) until the image by `map` of its boundary triangulation approximates the surface within
+/// `options.tolerance`, as measured by `options.measure` (see `Surface_error`): for every boundary
+/// face F, at every surface vertex whose cube point lies in F and where F's edges cross the surface's
+/// edges, so that faces with no vertex inside are judged too.
 /// Marking and bisection alternate, level after level; then the interior size and grading limits apply.
 /// `mesh` must never have been coarsened (INVALID_PARAMETER otherwise).
 template <class K>
