@@ -564,9 +564,11 @@ private:
       if(c >= polycube.boundary().size()) return false;
     for(std::uint32_t v : p.corners)
       if(v >= p.points.size()) return false;
-    for(const auto& b : p.borders)
+    for(const auto& b : p.borders) {
+      if(b.axis < 0 || b.axis > 2) return false;
       for(std::uint32_t v : b.path)
-        if(v >= p.points.size() || b.axis < 0 || b.axis > 2) return false;
+        if(v >= p.points.size()) return false;
+    }
     for(const Polycube::Square& s : polycube.boundary())
       for(const Polycube::Cell& c : Polycube::square_corners(s))
         if(!std::binary_search(p.corner_points.begin(), p.corner_points.end(), c, Polycube::by_z_y_x)) return false;
