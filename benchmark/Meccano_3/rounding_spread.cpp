@@ -6,7 +6,8 @@
 // stress:NAME for a shape of the tests' stress family) scaled by 1 + k S for k = 0..N (by default N = 5,
 // S = 1e-12: copies that differ by the rounding of their coordinates and a little more), or by the
 // factors F given, each then moved by D along every axis, and prints per copy the status, the number
-// of tetrahedra and the minimum and mean quality, then the spread of the minimum quality.
+// of tetrahedra and the minimum and mean quality (and those of each meccano tried), then the spread
+// of the minimum quality.
 
 #include "stress_shapes.h"
 
@@ -91,6 +92,9 @@ int main(int argc, char** argv)
       high = std::max(high, q);
       std::printf("  x %.17g: %s, %zu tetrahedra, min %.12f, mean %.12f\n", scale, M3::error_name(r.status),
                   r.quality.tetrahedra, q, r.success() ? r.quality.mean_mean_ratio : 0.);
+      for(const M3::Meccano_attempt& a : r.attempts)
+        std::printf("    %u x %u x %u%s: %s, min %.4f\n", a.cubes[0], a.cubes[1], a.cubes[2], a.by_normals ? " by the normals" : "",
+                    M3::error_name(a.status), a.min_quality);
       std::fflush(stdout);
     }
     std::printf("  min quality from %.4f to %.4f\n", low, high);

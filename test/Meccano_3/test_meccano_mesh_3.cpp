@@ -441,10 +441,8 @@ const std::map<std::string, Known_exception>& known_exceptions()
 {
   static const char* pocket = "a CAD block with a pocket and steps: flattened tetrahedra at its concave edges";
   static const char* bend = "bent and elongated: nearly flat tetrahedra in the bend, every box fails in the partition";
-  static const char* cad = "sharp edges and corners of a CAD solid flatten the tetrahedra along them";
   static const std::map<std::string, Known_exception> exceptions = {
-    {"oblong.off", {0.05, pocket}}, {"oblong-shuffled.off", {0.05, pocket}}, {"u.off", {0.00009, bend}},
-    {"colored_tetra.ply", {0.13, cad}}};
+    {"oblong.off", {0.05, pocket}}, {"oblong-shuffled.off", {0.05, pocket}}, {"u.off", {0.0002, bend}}};
   return exceptions;
 }
 
@@ -461,7 +459,7 @@ INSTANTIATE_TEST_SUITE_P(CGALData, GenusZeroModelMesh, testing::ValuesIn(genus_z
                          [](const testing::TestParamInfo<std::string>& info) { return model_test_name(info.param); });
 
 // The stress family (label `large`): solids far from a cube, each meshed valid and within the
-// tolerance with a minimum quality of 0.1, but for the exceptions listed with the floor measured.
+// tolerance with a minimum quality of 0.1.
 class StressShapeMesh : public testing::TestWithParam<std::size_t>
 {};
 
@@ -474,13 +472,9 @@ const std::vector<Stress_shape>& stress_family()
 TEST_P(StressShapeMesh, MeshedWithinToleranceAndValid)
 {
   const Stress_shape& shape = stress_family()[GetParam()];
-  static const std::map<std::string, Known_exception> exceptions = {
-    {"thin_ears", {0.09, "ears 1/50 of the body thick: the worst tetrahedra are where they join the body"}}};
   const Mesh surface = accepted(shape.soup);
   const auto m = mesh(surface, 0.001);
-  const auto exception = exceptions.find(shape.name);
-  if(exception == exceptions.end()) return expect_valid(*m, surface, shape.name, 0.1);
-  expect_valid(*m, surface, shape.name + " (" + exception->second.reason + ")", exception->second.min_quality_floor);
+  expect_valid(*m, surface, shape.name, 0.1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Stress, StressShapeMesh, testing::Range(std::size_t(0), stress_family().size()),

@@ -96,40 +96,55 @@ TEST(UntangleAndSmooth, OneVertexPushedThroughItsStar)
     if(g.boundary[w]) EXPECT_EQ(g.points[w], fixed_points[w]) << "fixed vertices do not move";
 }
 
-// A free vertex inside an octahedron whose centre is 0.01 above it, and just beside it a tetrahedron
-// of its star 100,000 times smaller than the others, inverted by 1e-7: the octahedron pulls the vertex
-// up, and the regularization of the large tetrahedra hides the small one's sign (h is nearly delta
-// around 0) until epsilon is lowered to its scale: more than three lowerings by 1000 at most.
-TEST(UntangleAndSmooth, TinyInvertedTetrahedronAmongLargeOnes)
+// A free vertex (0) at the origin inside an octahedron whose centre is 0.01 above it, and just beside it
+// a tetrahedron of its star 100,000 times smaller than the others, its triangle at height z = `height`
+// and oriented so that it is valid with the vertex below that plane.
+struct Octahedron_with_a_small_tetrahedron
 {
-  auto untangle = [](int lowerings, std::vector<Vec3>& points) {
-    const double above = 0.01;
-    points = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1 + above}, {0, 0, -1 + above}};
-    std::vector<Tet> tetrahedra;
-    auto oriented = [&](Tet t) {
-      if(M3::mean_ratio(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0) std::swap(t[2], t[3]);
-      return t;
-    };
+  std::vector<Vec3> points{{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1.01}, {0, 0, -0.99}};
+  std::vector<Tet> tetrahedra;
+  std::vector<M3::Vertex_freedom> freedom;
+
+  explicit Octahedron_with_a_small_tetrahedron(double height)
+  {
     for(std::uint32_t x : {1u, 2u})
       for(std::uint32_t y : {3u, 4u})
         for(std::uint32_t z : {5u, 6u}) tetrahedra.push_back(oriented({0, x, y, z}));
-    const double h = 1e-5, d = 1e-7;
-    points.push_back({h, 0, -d});
-    points.push_back({0, h, -d});
-    points.push_back({-h, -h, -d});
-    // Valid with the free vertex below the small triangle's plane, inverted where it is.
-    Tet small{0, 7, 8, 9};
-    points[0] = {0, 0, -2 * d};
-    small = oriented(small);
+    const double h = 1e-5;
+    points.push_back({h, 0, height});
+    points.push_back({0, h, height});
+    points.push_back({-h, -h, height});
+    points[0] = {0, 0, height - 1e-7};
+    tetrahedra.push_back(oriented({0, 7, 8, 9}));
     points[0] = {0, 0, 0};
-    tetrahedra.push_back(small);
-    std::vector<M3::Vertex_freedom> freedom(points.size(), M3::Vertex_freedom::FIXED);
+    freedom.assign(points.size(), M3::Vertex_freedom::FIXED);
     freedom[0] = M3::Vertex_freedom::FREE;
+  }
+  Tet oriented(Tet t) const
+  {
+    if(M3::mean_ratio(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0) std::swap(t[2], t[3]);
+    return t;
+  }
+  M3::Untangling_report untangle(const M3::Untangling_options& options)
+  {
+    const M3::Untangling_report r = M3::untangle_and_smooth(points, tetrahedra, freedom, options);
+    EXPECT_EQ(quality(points, tetrahedra).inverted, r.inverted_after);
+    return r;
+  }
+};
+
+// The small tetrahedron inverted by 1e-7: the octahedron pulls the vertex up, and the regularization
+// of the large tetrahedra hides the small one's sign (h is nearly delta around 0) until epsilon is
+// lowered to its scale: more than three lowerings by 1000 at most.
+TEST(UntangleAndSmooth, TinyInvertedTetrahedronAmongLargeOnes)
+{
+  auto untangle = [](int lowerings, std::vector<Vec3>& points) {
+    Octahedron_with_a_small_tetrahedron star(-1e-7);
     M3::Untangling_options options;
     options.epsilon_lowerings = lowerings;
-    const M3::Untangling_report r = M3::untangle_and_smooth(points, tetrahedra, freedom, options);
+    const M3::Untangling_report r = star.untangle(options);
     EXPECT_EQ(r.inverted_before, 1u);
-    EXPECT_EQ(quality(points, tetrahedra).inverted, r.inverted_after);
+    points = star.points;
     return r.inverted_after;
   };
   std::vector<Vec3> points;
@@ -137,6 +152,26 @@ TEST(UntangleAndSmooth, TinyInvertedTetrahedronAmongLargeOnes)
   EXPECT_EQ(untangle(M3::Untangling_options().epsilon_lowerings, points), 1u);
   EXPECT_EQ(untangle(2 * M3::Untangling_options().epsilon_lowerings, points), 0u);
   EXPECT_LT(points[0][2], -1e-7);
+}
+
+// The small tetrahedron valid, its triangle 1e-7 above the vertex: the octahedron pulls the vertex
+// up through it. The regularization of the valid star (its smallest sigma far below epsilon) lets it
+// pass and invert the small tetrahedron; with `keep_valid`, the star stays valid, at any power.
+TEST(UntangleAndSmooth, KeepValidNeverInvertsAValidStar)
+{
+  Octahedron_with_a_small_tetrahedron regularized(1e-7);
+  const M3::Untangling_report r = regularized.untangle(M3::Untangling_options());
+  EXPECT_EQ(r.inverted_before, 0u);
+  EXPECT_EQ(r.inverted_after, 1u);
+  EXPECT_GT(regularized.points[0][2], 1e-7);
+  for(double p : {1., 6., 48.}) {
+    M3::Untangling_options options;
+    options.power = p;
+    options.keep_valid = true;
+    Octahedron_with_a_small_tetrahedron kept(1e-7);
+    EXPECT_EQ(kept.untangle(options).inverted_after, 0u) << "p = " << p;
+    EXPECT_LT(kept.points[0][2], 1e-7) << "p = " << p;
+  }
 }
 
 TEST(UntangleAndSmooth, RandomlyTangledGrid)

@@ -64,6 +64,12 @@ struct Untangling_options
   /// epsilon of the modified determinant, relative to the mean |sigma| of the vertex's star
   /// (delta = sqrt(epsilon (epsilon - sigma_min)) when sigma_min < epsilon).
   double relative_epsilon = 1e-2;
+  /// A vertex whose star is valid moves only where it stays valid, to lower the plain sum of its
+  /// inverse mean ratios to the power p (delta = 0 there). False: the regularization acts on a valid
+  /// star too once its smallest sigma is below epsilon, which lets a tetrahedron pass through flat
+  /// while a mesh is being untangled, but on a valid mesh makes a small tetrahedron look better than
+  /// it is, so that steps (a high power's most) flatten or invert it.
+  bool keep_valid = false;
   /// Where a vertex's star still holds an inverted tetrahedron far smaller than the others (its
   /// |sigma| below a tenth of epsilon: the regularization hides its sign), epsilon is lowered to its
   /// scale, by a factor of 1000 at most each time, up to this many times per visit, as the global
@@ -533,7 +539,8 @@ private:
     }
     const double eps = options.relative_epsilon * sigma_abs / double(e - b);
     // A step below a thousandth of the star's size (edge length ~ cbrt of the mean |sigma|) converges.
-    Visit visit{v, terms, options.power, eps, sigma_min < eps ? std::sqrt(eps * (eps - sigma_min)) : 0.,
+    const bool regularized = sigma_min < eps && !(options.keep_valid && sigma_min > 0);
+    Visit visit{v, terms, options.power, eps, regularized ? std::sqrt(eps * (eps - sigma_min)) : 0.,
                 freedom_[v] == Vertex_freedom::SLIDING, 1e-6 * std::cbrt(std::pow(sigma_abs / double(e - b), 2.))};
     const Vec3 start = points_[v];
     descend(visit, false, options.newton_steps);
@@ -647,9 +654,10 @@ private:
 ///   K(x) = sum_m ( |S_m|_F^2 / (3 h(sigma_m)^(2/3)) )^p,   S_m = A_m W^-1, sigma_m = det S_m,
 ///   h(sigma) = (sigma + sqrt(sigma^2 + 4 delta^2)) / 2,
 /// where W is the equilateral tetrahedron, delta = sqrt(eps (eps - sigma_min)) when the star's smallest
-/// sigma is below eps = `relative_epsilon` times its mean |sigma| (0 otherwise, when K is the sum of the
-/// inverse mean ratios). h > 0 everywhere, so K is defined on tangled meshes and its minimum untangles
-/// them. Each vertex takes damped Newton steps with a backtracking line search (analytic gradient and
+/// sigma is below eps = `relative_epsilon` times its mean |sigma| (0 otherwise, and on a valid star
+/// with `keep_valid`: K is then the sum of the inverse mean ratios, infinite where a tetrahedron is
+/// inverted, so the star stays valid). h > 0 everywhere, so K is defined on tangled meshes and its
+/// minimum untangles them. Each vertex takes damped Newton steps with a backtracking line search (analytic gradient and
 /// Hessian) in Gauss-Seidel sweeps; vertices of one colour of a greedy colouring of the vertex graph are
 /// independent and move in parallel, so the result does not depend on the number of threads.
 ///

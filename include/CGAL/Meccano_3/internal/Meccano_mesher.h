@@ -178,6 +178,10 @@ struct Meccano_settings
   int sliding_sweeps = defaults::sliding_sweeps;
   int repair_rounds = defaults::repair_rounds;
   double quality_power = 6.;  // p of the last sweeps, which raise the minimum quality
+  // On a valid mesh, last, sweeps with these powers over the tetrahedra of quality below `max_min_band`
+  // times the minimum: the objective then nearly the worst inverse mean ratio of each star.
+  std::array<double, 3> max_min_powers{{12., 24., 48.}};
+  double max_min_band = 1.5;
   double sliding_over_relaxation = 1.4; // of the inner vertices in the sliding's full sweeps
   // With the GEOMETRIC measure, which only bounds heights, the refinement and the sliding aim at this
   // fraction of the tolerance (the PARAMETRIC one bounds the Hausdorff distance itself).
@@ -509,7 +513,8 @@ private:
   // Untangling and smoothing with the boundary fixed, then sliding on the surface; tetrahedra still
   // inverted are bisected in the nested mesh (new vertices at the midpoints, on the surface through
   // phi on the boundary) and the optimizer runs again around them. Last, sweeps with a high power p
-  // over the worst tetrahedra raise the minimum quality.
+  // over the worst tetrahedra raise the minimum quality, and on a valid mesh, higher powers around the
+  // minimum, every star kept valid, raise it further.
   void optimize(const Cube_surface_map<K>& map, Meccano_volume& volume)
   {
     Meccano_result& r = *result_;
@@ -570,6 +575,14 @@ private:
         spread_due = settings_.boundary_sliding;
       }
       accumulate(r.sliding, run(options));
+      for(double p : settings_.max_min_powers) {
+        if(r.sliding.inverted_after > 0 || !(visit_budget_ > 0) || !going_on()) break;
+        options.power = p;
+        options.keep_valid = true;
+        options.active_quality = std::min(Untangling_options().active_quality,
+                                          settings_.max_min_band * r.sliding.min_quality_after);
+        accumulate(r.sliding, run(options));
+      }
     });
     r.inverted_after_optimization = inverted(volume);
     done(Meccano_stage::OPTIMIZATION);
