@@ -93,8 +93,8 @@ int main(int argc, char** argv)
       std::printf("  x %.17g: %s, %zu tetrahedra, min %.12f, mean %.12f\n", scale, M3::error_name(r.status),
                   r.quality.tetrahedra, q, r.success() ? r.quality.mean_mean_ratio : 0.);
       for(const M3::Meccano_attempt& a : r.attempts)
-        std::printf("    %u x %u x %u%s: %s, min %.4f\n", a.cubes[0], a.cubes[1], a.cubes[2], a.by_normals ? " by the normals" : "",
-                    M3::error_name(a.status), a.min_quality);
+        std::printf("    %u x %u x %u%s at %g of the tolerance: %s, min %.4f\n", a.cubes[0], a.cubes[1], a.cubes[2],
+                    a.by_normals ? " by the normals" : "", a.tolerance_scale, M3::error_name(a.status), a.min_quality);
       std::fflush(stdout);
     }
     std::printf("  min quality from %.4f to %.4f\n", low, high);

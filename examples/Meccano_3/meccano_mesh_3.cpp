@@ -57,7 +57,7 @@ struct Options
   std::string input, mesh_file, vtu_file, msh_file, tetgen_prefix, parameterization_file, correspondence_file,
     stats_file, patches_file, flattened_file;
   std::optional<double> tolerance, relative_tolerance, size, max_memory_gib, max_work;
-  std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds;
+  std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds, tolerance_retries;
   std::optional<std::array<int, 3>> cubes;
   int threads = 0;
   bool quiet = false, check = false, no_sliding = false, hausdorff = false;
@@ -77,7 +77,8 @@ const std::string usage = std::string() +
   "                      [--parameterization OUT_CUBE.mesh] [--correspondence OUT.csv]\n"
   "                      [--tolerance ABS | --relative-tolerance REL] [--size H] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
-  "                      [--repair-rounds R] [--max-work W] [--no-sliding] [--cubes N0,N1,N2]\n"
+  "                      [--repair-rounds R] [--tolerance-retries T] [--max-work W] [--no-sliding]\n"
+  "                      [--cubes N0,N1,N2]\n"
   "                      [--max-memory GIB] [--threads N] [--hausdorff] [--quiet] [--check]\n"
   "  INPUT                  closed genus-zero surface (OFF, OBJ, STL, PLY, ...)\n"
   "  -o OUT.mesh            the tetrahedral mesh (Medit), boundary triangles referenced by cube face id\n"
@@ -100,6 +101,9 @@ const std::string usage = std::string() +
   "  --max-sweeps S         sweeps of each untangling and smoothing run (default " + std::to_string(M3::defaults::max_sweeps) + ")\n"
   "  --sliding-sweeps S     sweeps over every vertex with the boundary sliding (default " + std::to_string(M3::defaults::sliding_sweeps) + ")\n"
   "  --repair-rounds R      rounds of bisecting the tetrahedra left inverted (default " + std::to_string(M3::defaults::repair_rounds) + ")\n"
+  "  --tolerance-retries T  when every meccano leaves tetrahedra inverted, tries those again with the\n"
+  "                         tolerance times " + number_text(M3::defaults::retry_tolerance_factor) + ", up to T times (0 to 10, default " +
+    std::to_string(M3::defaults::tolerance_retries) + ")\n"
   "  --max-work W           the optimizer's vertex visits, repairs included, at most W per vertex of the\n"
   "                         first mesh optimized (default " + number_text(M3::defaults::max_work) + ")\n"
   "  --no-sliding           keep the boundary vertices where the face maps put them\n"
@@ -170,12 +174,12 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--size"       ? o.size
                              : o.relative_tolerance) = *x;
     } else if(a == "--threads" || a == "--max-level" || a == "--max-sweeps" || a == "--sliding-sweeps" ||
-              a == "--repair-rounds") {
+              a == "--repair-rounds" || a == "--tolerance-retries") {
       if(!(v = value(i))) return std::nullopt;
       char* end = nullptr;
       const long x = std::strtol(v, &end, 10);
-      const bool zero_allowed = a == "--repair-rounds" || a == "--sliding-sweeps";
-      if(end == v || *end != '\0' || x < (zero_allowed ? 0 : 1) || x > 100000) {
+      const bool zero_allowed = a == "--repair-rounds" || a == "--sliding-sweeps" || a == "--tolerance-retries";
+      if(end == v || *end != '\0' || x < (zero_allowed ? 0 : 1) || x > (a == "--tolerance-retries" ? 10 : 100000)) {
         error = a + " must be a " + (zero_allowed ? "non-negative" : "positive") + " whole number, not '" + v + "'";
         return std::nullopt;
       }
@@ -183,6 +187,7 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--max-level"  ? o.max_level.emplace()
        : a == "--max-sweeps" ? o.max_sweeps.emplace()
        : a == "--sliding-sweeps" ? o.sliding_sweeps.emplace()
+       : a == "--tolerance-retries" ? o.tolerance_retries.emplace()
                              : o.repair_rounds.emplace()) = static_cast<int>(x);
     } else if(a == "--cubes") {
       if(!(v = value(i))) return std::nullopt;
@@ -316,9 +321,9 @@ std::string meccano_name(const M3::Meccano_result& r)
                        : "a box of " + std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) + " cubes";
   if(r.partition.by_normals) name += ", its patches the solid's faces";
   if(r.attempts.size() > 1) {
-    std::size_t k = 0;
-    while(k + 1 < r.attempts.size() && (r.attempts[k].cubes != n || r.attempts[k].by_normals != r.partition.by_normals)) ++k;
-    name += " (number " + std::to_string(k + 1) + " of the " + std::to_string(r.attempts.size()) + " meccanos tried)";
+    const double scale = r.attempts[r.kept_attempt].tolerance_scale;
+    name += " (number " + std::to_string(r.kept_attempt + 1) + " of the " + std::to_string(r.attempts.size()) +
+            " meccanos tried" + (scale < 1 ? ", at " + number_text(scale) + " of the tolerance asked for" : "") + ")";
   }
   return name;
 }
@@ -384,6 +389,7 @@ int run(int argc, char** argv)
               .max_sweeps(o.max_sweeps.value_or(M3::defaults::max_sweeps))
               .sliding_sweeps(o.sliding_sweeps.value_or(M3::defaults::sliding_sweeps))
               .repair_rounds(o.repair_rounds.value_or(M3::defaults::repair_rounds))
+              .tolerance_retries(o.tolerance_retries.value_or(M3::defaults::tolerance_retries))
               .max_work(o.max_work.value_or(M3::defaults::max_work))
               .cell_size(o.size.value_or(std::numeric_limits<double>::infinity()))
               .boundary_sliding(!o.no_sliding)

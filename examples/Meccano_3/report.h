@@ -123,6 +123,7 @@ inline void write_meccano_json(Json_writer& w, const Meccano_result& r)
       .value("status", error_name(a.status))
       .value("message", a.message)
       .value("min_quality", a.min_quality)
+      .value("tolerance_scale", a.tolerance_scale)
       .value("seconds", a.seconds)
       .end_object();
   w.end_array();

@@ -181,6 +181,14 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
     \cgalParamType{`int`}
     \cgalParamDefault{3}
   \cgalParamNEnd
+  \cgalParamNBegin{tolerance_retries}
+    \cgalParamDescription{when no meccano gives a valid mesh, those that left tetrahedra inverted are tried
+      again with the tolerance times `Meccano_3::defaults::retry_tolerance_factor` (0.8), up to this many
+      times: where the tangles form depends on how the refinement falls on the surface's sharpest features
+      (the root of a thin ear), and a finer mesh falls differently; the result's `tolerance` is the one met}
+    \cgalParamType{`int`, from 0 to 10}
+    \cgalParamDefault{1}
+  \cgalParamNEnd
   \cgalParamNBegin{max_work}
     \cgalParamDescription{a bound on the optimizer's work, repairs included: its vertex visits, per vertex of
       the first mesh optimized (each meccano tried after the first may take `Meccano_3::defaults::retry_work`

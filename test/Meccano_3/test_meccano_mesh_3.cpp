@@ -393,6 +393,40 @@ TEST(MeccanoMesh3, OptimizerWorkBounded)
     EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, np.max_work(bad)).status, M3::Error_code::INVALID_PARAMETER);
 }
 
+// A meccano that leaves tetrahedra inverted is tried again with the tolerance times 0.8, as many
+// times as asked; the report names each try's tolerance, and the one kept is a try of that meccano.
+TEST(MeccanoMesh3, TangledMeccanosRetriedAtATighterTolerance)
+{
+  // A cigar on the cube, with no optimizer visits: the relocation's tangles stay.
+  const Mesh cigar = accepted(ellipsoid(3, 1., 0.2, 0.2));
+  C3T3 c3t3;
+  const double tolerance = 0.004;
+  const auto untangling_off = M3::parameters::tolerance(tolerance).meccano_cubes(std::array<int, 3>{1, 1, 1}).max_work(0.);
+  for(int retries : {0, 1, 2}) {
+    const auto r = CGAL::meccano_mesh_3(cigar, c3t3, untangling_off.tolerance_retries(retries));
+    ASSERT_EQ(r.status, M3::Error_code::INVERTED_TETRAHEDRA) << r.message;
+    ASSERT_EQ(r.attempts.size(), std::size_t(retries + 1));
+    double scale = 1;
+    for(const auto& a : r.attempts) {
+      EXPECT_EQ(a.status, M3::Error_code::INVERTED_TETRAHEDRA);
+      EXPECT_DOUBLE_EQ(a.tolerance_scale, scale);
+      scale *= M3::defaults::retry_tolerance_factor;
+    }
+    ASSERT_LT(r.kept_attempt, r.attempts.size());
+    EXPECT_NEAR(r.tolerance, tolerance * r.attempts[r.kept_attempt].tolerance_scale, 1e-12);
+    if(retries > 0) EXPECT_NE(r.message.find("at 0.8 of the tolerance: inverted_tetrahedra"), std::string::npos) << r.message;
+    EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
+  }
+  // A valid mesh is not made again.
+  const Mesh sphere = accepted(icosphere(3));
+  const auto valid = CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::tolerance(tolerance).tolerance_retries(3));
+  ASSERT_TRUE(valid.success()) << valid.message;
+  for(const auto& a : valid.attempts) EXPECT_EQ(a.tolerance_scale, 1.);
+  EXPECT_DOUBLE_EQ(valid.tolerance, tolerance);
+  for(int bad : {-1, 11})
+    EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::tolerance_retries(bad)).status, M3::Error_code::INVALID_PARAMETER);
+}
+
 // A CAD solid turned off the coordinate axes (a square spool, sharp concave edges around its shaft):
 // meshed first along its faces, with its faces as the patches, valid and within the tolerance.
 TEST(MeccanoMesh3, CadSolidMeshedAlongItsFaces)

@@ -121,6 +121,7 @@ std::string read_settings(const NamedParameters& np, Meccano_settings& settings)
   settings.boundary_sliding = choose_parameter(get_parameter(np, mnp::boundary_sliding), true);
   settings.sliding_sweeps = choose_parameter(get_parameter(np, mnp::sliding_sweeps), defaults::sliding_sweeps);
   settings.repair_rounds = choose_parameter(get_parameter(np, mnp::repair_rounds), defaults::repair_rounds);
+  settings.tolerance_retries = choose_parameter(get_parameter(np, mnp::tolerance_retries), defaults::tolerance_retries);
   settings.max_work = choose_parameter(get_parameter(np, mnp::max_work), defaults::max_work);
   const auto& c = settings.center;
   const std::pair<bool, const char*> checks[] = {
@@ -137,6 +138,7 @@ std::string read_settings(const NamedParameters& np, Meccano_settings& settings)
     {settings.max_memory >= 0, "max_memory"},
     {settings.max_sweeps >= 0, "max_sweeps"},
     {settings.sliding_sweeps >= 0, "sliding_sweeps"},
+    {settings.tolerance_retries >= 0 && settings.tolerance_retries <= 10, "tolerance_retries"},
     {settings.max_work >= 0, "max_work"}};
   std::string out_of_range;
   for(const auto& [in_range, name] : checks)
@@ -896,7 +898,8 @@ private:
       }
       // One sweep over every movable inner vertex (a Newton step each), then over the vertices of the
       // worst tetrahedra, the boundary ones included; last, sweeps with a high power p raise the
-      // minimum quality.
+      // minimum quality, and on a valid region the mesher's max-min runs raise it further.
+      const internal::Meccano_settings as_meshed;
       Untangling_options options;
       options.max_sweeps = local_sweeps;
       options.full_sweeps = 1;
@@ -905,8 +908,10 @@ private:
       Untangler<Sliding> untangler(points, sub.tetrahedra, freedom, &sliding);
       Untangling_report u = untangler.run(options);
       options.full_sweeps = 0;
-      options.power = quality_power;
+      options.power = as_meshed.quality_power;
       u = untangler.run(options);
+      for(double p : as_meshed.max_min_powers)
+        if(u.inverted_after == 0) u = untangler.run(as_meshed.max_min_options(options, p, u.min_quality_after));
       if(report) {
         report->optimized_vertices = moving;
         report->min_quality_after = u.min_quality_after;
@@ -934,7 +939,6 @@ private:
   static constexpr int local_sweeps = 30;
   // Rounds of bisecting new boundary triangles still off the surface (each halves them every three).
   static constexpr int max_tolerance_rounds = 60;
-  static constexpr double quality_power = 6.; // of the last sweeps, as in the mesher's
 
   Meccano_result result_;
   internal::Unit_box unit_;

@@ -391,6 +391,7 @@ struct Meccano_attempt
   Error_code status = Error_code::SUCCESS;
   std::string message;
   double min_quality = 0; ///< of the optimized mesh, 0 when it is not valid
+  double tolerance_scale = 1; ///< the tolerance it was tried with over the one asked for (below 1 in a retry)
   double seconds = 0;
 };
 
@@ -405,6 +406,7 @@ struct Meccano_result
   Surface_diagnosis input;
   Meccano_placement placement;
   std::vector<Meccano_attempt> attempts; ///< the meccanos tried, in order
+  std::size_t kept_attempt = 0;          ///< the index in `attempts` of the meccano kept
   Partition_report partition;
   Face_map_report face_maps;
   double tolerance = 0;                 ///< absolute, in the surface's units

@@ -40,6 +40,7 @@ namespace internal_np {
   X(boundary_sliding)                                                                                 \
   X(sliding_sweeps)                                                                                   \
   X(repair_rounds)                                                                                    \
+  X(tolerance_retries)                                                                                \
   X(max_work)                                                                                         \
   X(cell_size)                                                                                        \
   X(parameterization_map)                                                                             \
@@ -95,6 +96,10 @@ constexpr std::size_t max_tetrahedra = 50000000;
 constexpr int max_sweeps = 100;
 constexpr int sliding_sweeps = 5;
 constexpr int repair_rounds = 3;
+/// When every meccano leaves tetrahedra inverted, those meccanos are tried again with the tolerance
+/// times `retry_tolerance_factor`, up to this many times.
+constexpr int tolerance_retries = 1;
+constexpr double retry_tolerance_factor = 0.8;
 /// A solid whose longest extent along the meccano's axes is at least this many times its shortest
 /// gets a box meccano (`meccano_cubes_for()`).
 constexpr double box_elongation = 3.;

@@ -177,6 +177,8 @@ struct Meccano_settings
   bool boundary_sliding = true;
   int sliding_sweeps = defaults::sliding_sweeps;
   int repair_rounds = defaults::repair_rounds;
+  int tolerance_retries = defaults::tolerance_retries;
+  double retry_tolerance_factor = defaults::retry_tolerance_factor;
   double quality_power = 6.;  // p of the last sweeps, which raise the minimum quality
   // On a valid mesh, last, sweeps with these powers over the tetrahedra of quality below `max_min_band`
   // times the minimum: the objective then nearly the worst inverse mean ratio of each star.
@@ -194,6 +196,15 @@ struct Meccano_settings
   {
     return surface_error == Surface_error::GEOMETRIC ? geometric_margin * tolerance : tolerance;
   }
+
+  // The options of a max-min run at the power p on a valid mesh of minimum quality `min_quality`.
+  Untangling_options max_min_options(Untangling_options options, double p, double min_quality) const
+  {
+    options.power = p;
+    options.keep_valid = true;
+    options.active_quality = std::min(Untangling_options().active_quality, max_min_band * min_quality);
+    return options;
+  }
 };
 
 template <class K, class Visitor>
@@ -209,23 +220,55 @@ public:
   // `meccano_candidates()` are tried in turn (only the given one if `settings.cubes` is set) until
   // one gives a valid mesh of minimum quality `settings.retry_quality`; the best one is kept. A solid
   // whose faces lie along three directions (`settings.face_alignment`) has each meccano tried first
-  // along those directions with the patches labelled by its normals.
+  // along those directions with the patches labelled by its normals. When none gives a valid mesh,
+  // those that left tetrahedra inverted are tried again with a tighter tolerance
+  // (`settings.tolerance_retries` times): where a mesh tangles is sensitive to how the refinement
+  // falls on the surface's sharpest features, and a finer one falls differently.
   Error_code run(const Surface& surface, Meccano_result& result, Cube_surface_map<K>& map, Meccano_volume& volume)
   {
     result_ = &result;
     if(!place(surface)) return result.status;
     const Meccano_result placed = result;
     const Meccano_placement along_faces = placement_along_faces(surface, placed.placement);
-    const auto candidates = meccanos_to_try(placed.placement, along_faces);
+    auto candidates = meccanos_to_try(placed.placement, along_faces);
     std::vector<Meccano_attempt> attempts;
     bool kept = false;
-    std::size_t reported = 0; // the attempt kept
     // The optimizer's vertex visits of the first meccano optimized for each partition (by the flowed
     // sphere, by the normals): each retry of a partition may take `retry_work` times its first one's,
     // so that the retries cost a bounded multiple of one run (the same for any number of threads). A
     // budget of its own, not one shared, so that a retry that spends it all on repairs leaves the next
     // box its chance; a retry that runs out of it ends as a failure.
     std::array<double, 2> first_work{0., 0.};
+    tolerance_scale_ = 1;
+    for(int round = 0; round <= settings_.tolerance_retries && !candidates.empty(); ++round) {
+      if(round > 0) {
+        if(result.status != Error_code::INVERTED_TETRAHEDRA) break;
+        tolerance_scale_ *= settings_.retry_tolerance_factor;
+        // Only the meccanos that reached the optimization: a partition does not depend on the tolerance.
+        std::vector<std::pair<std::array<unsigned, 3>, bool>> tangled;
+        for(std::size_t k = attempts.size() - candidates.size(); k < attempts.size(); ++k)
+          if(attempts[k].status == Error_code::INVERTED_TETRAHEDRA) tangled.emplace_back(attempts[k].cubes, attempts[k].by_normals);
+        candidates = std::move(tangled);
+      }
+      if(!try_meccanos(surface, placed, along_faces, candidates, first_work, attempts, kept, result, map, volume)) break;
+    }
+    result.attempts = std::move(attempts);
+    result_ = &result;
+    if(stopped_) fail(Error_code::INTERRUPTED, "stopped at the caller's request");
+    if(result.status != Error_code::SUCCESS && result.attempts.size() > 1)
+      result.message += " (" + std::to_string(result.attempts.size()) + " meccanos tried: " +
+                        meccanos_tried(result.attempts, result.kept_attempt) + ")";
+    return result.status;
+  }
+
+private:
+  // Tries the `candidates` in turn at the current tolerance, appending to `attempts`; the best so far
+  // in `result`, `map` and `volume` (`kept` once there is one). False once one needs no retry.
+  bool try_meccanos(const Surface& surface, const Meccano_result& placed, const Meccano_placement& along_faces,
+                    const std::vector<std::pair<std::array<unsigned, 3>, bool>>& candidates,
+                    std::array<double, 2>& first_work, std::vector<Meccano_attempt>& attempts, bool& kept,
+                    Meccano_result& result, Cube_surface_map<K>& map, Meccano_volume& volume)
+  {
     for(const auto& [cubes, normals] : candidates) {
       visit_budget_ = first_work[normals] == 0 ? std::numeric_limits<double>::infinity()
                                                : settings_.retry_work * first_work[normals];
@@ -260,28 +303,21 @@ public:
       const double quality = valid ? attempt.sliding.min_quality_after : 0.;
       const bool retry = attempt.status == Error_code::PARTITION_FAILED || attempt.status == Error_code::FACE_MAP_FAILED ||
                          attempt.status == Error_code::INVERTED_TETRAHEDRA || (valid && quality < settings_.retry_quality);
-      attempts.push_back({cubes, normals, attempt.status, attempt.message, quality,
+      attempts.push_back({cubes, normals, attempt.status, attempt.message, quality, tolerance_scale_,
                           std::chrono::duration<double>(Clock::now() - start).count()});
       if(!kept || better(attempt, result, retry)) {
         result = std::move(attempt);
-        reported = attempts.size() - 1;
+        result.kept_attempt = attempts.size() - 1;
         map = std::move(attempt_map);
         volume = std::move(attempt_volume);
         kept = true;
       }
       if(first_work[normals] == 0) first_work[normals] = attempt_visits_;
-      if(!retry) break;
+      if(!retry) return false;
     }
-    result.attempts = std::move(attempts);
-    result_ = &result;
-    if(stopped_) fail(Error_code::INTERRUPTED, "stopped at the caller's request");
-    if(result.status != Error_code::SUCCESS && result.attempts.size() > 1)
-      result.message += " (" + std::to_string(result.attempts.size()) + " meccanos tried: " +
-                        meccanos_tried(result.attempts, reported) + ")";
-    return result.status;
+    return true;
   }
 
-private:
   // The meccanos to try, each with whether its patches are labelled by the normals: the given box,
   // or `meccano_candidates()` for the flowed sphere's placement and, for a solid whose faces lie
   // along three directions, for the placement `along_faces`, the two interleaved (those first).
@@ -367,10 +403,17 @@ private:
   static std::string meccanos_tried(const std::vector<Meccano_attempt>& attempts, std::size_t reported)
   {
     std::string text;
+    auto scale = [](double s) {
+      std::ostringstream out;
+      out << s;
+      return out.str();
+    };
     for(std::size_t k = 0; k < attempts.size(); ++k) {
       const auto& n = attempts[k].cubes;
       text += (k > 0 ? "; " : "") + std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) +
-              " cubes" + (attempts[k].by_normals ? " on the solid's faces: " : ": ") + error_name(attempts[k].status) +
+              " cubes" + (attempts[k].by_normals ? " on the solid's faces" : "") +
+              (attempts[k].tolerance_scale < 1 ? " at " + scale(attempts[k].tolerance_scale) + " of the tolerance" : "") +
+              ": " + error_name(attempts[k].status) +
               (k == reported ? ", this one" : "");
     }
     return text;
@@ -439,7 +482,8 @@ private:
     Meccano_result& r = *result_;
     const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
     r.bounding_box_diagonal = box_diagonal(box);
-    r.tolerance = settings_.tolerance > 0 ? settings_.tolerance : settings_.relative_tolerance * r.bounding_box_diagonal;
+    r.tolerance = tolerance_scale_ * (settings_.tolerance > 0 ? settings_.tolerance
+                                                              : settings_.relative_tolerance * r.bounding_box_diagonal);
     r.seconds_of(Meccano_stage::REFINEMENT) = timed([&] {
       Surface_refinement_options options;
       options.tolerance = settings_.internal_tolerance(r.tolerance);
@@ -577,11 +621,7 @@ private:
       accumulate(r.sliding, run(options));
       for(double p : settings_.max_min_powers) {
         if(r.sliding.inverted_after > 0 || !(visit_budget_ > 0) || !going_on()) break;
-        options.power = p;
-        options.keep_valid = true;
-        options.active_quality = std::min(Untangling_options().active_quality,
-                                          settings_.max_min_band * r.sliding.min_quality_after);
-        accumulate(r.sliding, run(options));
+        accumulate(r.sliding, run(settings_.max_min_options(options, p, r.sliding.min_quality_after)));
       }
     });
     r.inverted_after_optimization = inverted(volume);
@@ -681,6 +721,7 @@ private:
   Meccano_result* result_ = nullptr;
   double visit_budget_ = std::numeric_limits<double>::infinity(); // of the optimizer's runs
   double attempt_visits_ = 0;                                      // of the current meccano
+  double tolerance_scale_ = 1;                                     // of the tolerance asked for
   bool stopped_ = false;                                           // the caller asked to stop
 };
 
