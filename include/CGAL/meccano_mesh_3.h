@@ -178,7 +178,7 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
   \cgalParamNBegin{repair_rounds}
     \cgalParamDescription{how many times the tetrahedra still inverted, when the optimizer makes no more
       progress on them, are bisected and optimized again}
-    \cgalParamType{`int`}
+    \cgalParamType{`int`, at least 0}
     \cgalParamDefault{3}
   \cgalParamNEnd
   \cgalParamNBegin{tolerance_retries}

@@ -159,8 +159,13 @@ TEST(MeccanoMesh3, BadInputIsAnErrorAndNothingElse)
             M3::Error_code::PLACEMENT_FAILED);
   EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::relative_tolerance(1e-3).max_level(6)).status,
             M3::Error_code::REFINEMENT_LIMIT_REACHED);
-  EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::sliding_sweeps(-1)).status,
-            M3::Error_code::INVALID_PARAMETER);
+  const std::pair<M3::Meccano_result, const char*> refused[] = {
+    {CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::sliding_sweeps(-1)), "sliding_sweeps"},
+    {CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::repair_rounds(-1)), "repair_rounds"}};
+  for(const auto& [run, option] : refused) {
+    EXPECT_EQ(run.status, M3::Error_code::INVALID_PARAMETER);
+    EXPECT_NE(run.message.find(option), std::string::npos) << run.message;
+  }
   EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
 }
 

@@ -138,6 +138,7 @@ std::string read_settings(const NamedParameters& np, Meccano_settings& settings)
     {settings.max_memory >= 0, "max_memory"},
     {settings.max_sweeps >= 0, "max_sweeps"},
     {settings.sliding_sweeps >= 0, "sliding_sweeps"},
+    {settings.repair_rounds >= 0, "repair_rounds"},
     {settings.tolerance_retries >= 0 && settings.tolerance_retries <= 10, "tolerance_retries"},
     {settings.max_work >= 0, "max_work"}};
   std::string out_of_range;
