@@ -110,6 +110,15 @@ def test_bad_inputs_raise_the_documented_error():
         meccano.mesh(vertices[:, :2], np.array([[0, 1, 2]]))
 
 
+def test_a_tangled_run_is_retried_at_a_tighter_tolerance():
+    # With no optimizer work the relocation's tangles stay: tried at the tolerance, then at 0.8 of it.
+    for retries in (0, 1):
+        with pytest.raises(meccano.MeccanoError) as error:
+            meccano.mesh_file(os.path.join(DATA, "sphere.off"), max_work=0, tolerance_retries=retries)
+        assert error.value.code == "inverted_tetrahedra"
+        assert ("at 0.8 of the tolerance: inverted_tetrahedra" in str(error.value)) == (retries == 1), str(error.value)
+
+
 def test_the_interpreter_runs_while_meshing():
     ticks = []
     done = threading.Event()
