@@ -289,7 +289,8 @@ PYBIND11_MODULE(meccano, m)
     py::arg("vertices"), py::arg("faces"), py::arg("relative_tolerance") = M3::defaults::relative_tolerance,
     py::arg("tolerance") = py::none(), py::arg("threads") = py::none(), py::arg("max_level") = M3::defaults::max_level,
     py::arg("max_sweeps") = M3::defaults::max_sweeps, py::arg("repair_rounds") = M3::defaults::repair_rounds,
-    py::arg("tolerance_retries") = M3::defaults::tolerance_retries, py::arg("max_work") = M3::defaults::max_work, py::arg("boundary_sliding") = true, py::arg("size") = py::none(),
+    py::arg("tolerance_retries") = M3::defaults::tolerance_retries, py::arg("max_work") = M3::defaults::max_work,
+    py::arg("boundary_sliding") = true, py::arg("size") = py::none(),
     (std::string("Meshes the solid bounded by the closed genus-zero triangle surface (vertices: n x 3, faces: "
                  "m x 3 vertex indices). ") + returns).c_str());
   m.def(
@@ -303,7 +304,8 @@ PYBIND11_MODULE(meccano, m)
     py::arg("path"), py::arg("relative_tolerance") = M3::defaults::relative_tolerance, py::arg("tolerance") = py::none(),
     py::arg("threads") = py::none(), py::arg("max_level") = M3::defaults::max_level,
     py::arg("max_sweeps") = M3::defaults::max_sweeps, py::arg("repair_rounds") = M3::defaults::repair_rounds,
-    py::arg("tolerance_retries") = M3::defaults::tolerance_retries, py::arg("max_work") = M3::defaults::max_work, py::arg("boundary_sliding") = true, py::arg("size") = py::none(),
+    py::arg("tolerance_retries") = M3::defaults::tolerance_retries, py::arg("max_work") = M3::defaults::max_work,
+    py::arg("boundary_sliding") = true, py::arg("size") = py::none(),
     (std::string("Meshes the solid bounded by the surface in the file (OFF, OBJ, STL, PLY, ...). ") + returns).c_str());
   m.def("untangle", &untangle, py::arg("points"), py::arg("tetrahedra"), py::arg("fixed"), py::arg("max_sweeps") = 100,
         "Untangles and smooths a tetrahedral mesh: the points where `fixed` is false move. Returns the new points "

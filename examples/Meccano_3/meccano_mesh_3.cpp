@@ -179,8 +179,10 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
       char* end = nullptr;
       const long x = std::strtol(v, &end, 10);
       const bool zero_allowed = a == "--repair-rounds" || a == "--sliding-sweeps" || a == "--tolerance-retries";
-      if(end == v || *end != '\0' || x < (zero_allowed ? 0 : 1) || x > (a == "--tolerance-retries" ? 10 : 100000)) {
-        error = a + " must be a " + (zero_allowed ? "non-negative" : "positive") + " whole number, not '" + v + "'";
+      const long highest = a == "--tolerance-retries" ? 10 : 100000;
+      if(end == v || *end != '\0' || x < (zero_allowed ? 0 : 1) || x > highest) {
+        error = a + " must be a whole number from " + (zero_allowed ? "0" : "1") + " to " + std::to_string(highest) +
+                ", not '" + v + "'";
         return std::nullopt;
       }
       (a == "--threads"      ? o.threads

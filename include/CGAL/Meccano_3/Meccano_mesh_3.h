@@ -883,6 +883,7 @@ private:
     for(std::uint32_t v : seeds) movable[v] = 1;
     movable = grown(movable);
     std::size_t inverted = 0;
+    const internal::Meccano_settings as_meshed; // the mesher's powers of the last runs
     for(int ring = 0; ring <= region_rings; ++ring) {
       // The sub-mesh: the stars of the movable vertices, and the boundary triangles around them.
       Sub_mesh sub = sub_mesh(movable, true);
@@ -900,7 +901,6 @@ private:
       // One sweep over every movable inner vertex (a Newton step each), then over the vertices of the
       // worst tetrahedra, the boundary ones included; last, sweeps with a high power p raise the
       // minimum quality, and on a valid region the mesher's max-min runs raise it further.
-      const internal::Meccano_settings as_meshed;
       Untangling_options options;
       options.max_sweeps = local_sweeps;
       options.full_sweeps = 1;

@@ -232,7 +232,6 @@ public:
     const Meccano_placement along_faces = placement_along_faces(surface, placed.placement);
     auto candidates = meccanos_to_try(placed.placement, along_faces);
     std::vector<Meccano_attempt> attempts;
-    bool kept = false;
     // The optimizer's vertex visits of the first meccano optimized for each partition (by the flowed
     // sphere, by the normals): each retry of a partition may take `retry_work` times its first one's,
     // so that the retries cost a bounded multiple of one run (the same for any number of threads). A
@@ -250,7 +249,7 @@ public:
           if(attempts[k].status == Error_code::INVERTED_TETRAHEDRA) tangled.emplace_back(attempts[k].cubes, attempts[k].by_normals);
         candidates = std::move(tangled);
       }
-      if(!try_meccanos(surface, placed, along_faces, candidates, first_work, attempts, kept, result, map, volume)) break;
+      if(!try_meccanos(surface, placed, along_faces, candidates, first_work, attempts, result, map, volume)) break;
     }
     result.attempts = std::move(attempts);
     result_ = &result;
@@ -263,11 +262,11 @@ public:
 
 private:
   // Tries the `candidates` in turn at the current tolerance, appending to `attempts`; the best so far
-  // in `result`, `map` and `volume` (`kept` once there is one). False once one needs no retry.
+  // (the first attempt, then any better) in `result`, `map` and `volume`. False once one needs no retry.
   bool try_meccanos(const Surface& surface, const Meccano_result& placed, const Meccano_placement& along_faces,
                     const std::vector<std::pair<std::array<unsigned, 3>, bool>>& candidates,
-                    std::array<double, 2>& first_work, std::vector<Meccano_attempt>& attempts, bool& kept,
-                    Meccano_result& result, Cube_surface_map<K>& map, Meccano_volume& volume)
+                    std::array<double, 2>& first_work, std::vector<Meccano_attempt>& attempts, Meccano_result& result,
+                    Cube_surface_map<K>& map, Meccano_volume& volume)
   {
     for(const auto& [cubes, normals] : candidates) {
       visit_budget_ = first_work[normals] == 0 ? std::numeric_limits<double>::infinity()
@@ -305,12 +304,11 @@ private:
                          attempt.status == Error_code::INVERTED_TETRAHEDRA || (valid && quality < settings_.retry_quality);
       attempts.push_back({cubes, normals, attempt.status, attempt.message, quality, tolerance_scale_,
                           std::chrono::duration<double>(Clock::now() - start).count()});
-      if(!kept || better(attempt, result, retry)) {
+      if(attempts.size() == 1 || better(attempt, result, retry)) {
         result = std::move(attempt);
         result.kept_attempt = attempts.size() - 1;
         map = std::move(attempt_map);
         volume = std::move(attempt_volume);
-        kept = true;
       }
       if(first_work[normals] == 0) first_work[normals] = attempt_visits_;
       if(!retry) return false;
