@@ -57,7 +57,7 @@ struct Options
   std::string input, mesh_file, vtu_file, msh_file, tetgen_prefix, parameterization_file, correspondence_file,
     stats_file, patches_file, flattened_file;
   std::optional<double> tolerance, relative_tolerance, size, max_memory_gib, max_work;
-  std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds, tolerance_retries;
+  std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds, tolerance_retries, quality_rounds;
   std::optional<std::array<int, 3>> cubes;
   int threads = 0;
   bool quiet = false, check = false, no_sliding = false, hausdorff = false;
@@ -104,6 +104,9 @@ const std::string usage = std::string() +
   "  --tolerance-retries T  when every meccano leaves tetrahedra inverted, tries those again with the\n"
   "                         tolerance times " + number_text(M3::defaults::retry_tolerance_factor) + ", up to T times (0 to 10, default " +
     std::to_string(M3::defaults::tolerance_retries) + ")\n"
+  "  --quality-rounds Q     rounds of bisecting the worst tetrahedra of a valid mesh whose minimum mean\n"
+  "                         ratio is below " + number_text(M3::defaults::retry_quality) + ", while it rises (default " +
+    std::to_string(M3::defaults::quality_refinement_rounds) + ")\n"
   "  --max-work W           the optimizer's vertex visits, repairs included, at most W per vertex of the\n"
   "                         first mesh optimized (default " + number_text(M3::defaults::max_work) + ")\n"
   "  --no-sliding           keep the boundary vertices where the face maps put them\n"
@@ -174,11 +177,12 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--size"       ? o.size
                              : o.relative_tolerance) = *x;
     } else if(a == "--threads" || a == "--max-level" || a == "--max-sweeps" || a == "--sliding-sweeps" ||
-              a == "--repair-rounds" || a == "--tolerance-retries") {
+              a == "--repair-rounds" || a == "--tolerance-retries" || a == "--quality-rounds") {
       if(!(v = value(i))) return std::nullopt;
       char* end = nullptr;
       const long x = std::strtol(v, &end, 10);
-      const bool zero_allowed = a == "--repair-rounds" || a == "--sliding-sweeps" || a == "--tolerance-retries";
+      const bool zero_allowed =
+        a == "--repair-rounds" || a == "--sliding-sweeps" || a == "--tolerance-retries" || a == "--quality-rounds";
       const long highest = a == "--tolerance-retries" ? 10 : 100000;
       if(end == v || *end != '\0' || x < (zero_allowed ? 0 : 1) || x > highest) {
         error = a + " must be a whole number from " + (zero_allowed ? "0" : "1") + " to " + std::to_string(highest) +
@@ -190,6 +194,7 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--max-sweeps" ? o.max_sweeps.emplace()
        : a == "--sliding-sweeps" ? o.sliding_sweeps.emplace()
        : a == "--tolerance-retries" ? o.tolerance_retries.emplace()
+       : a == "--quality-rounds" ? o.quality_rounds.emplace()
                              : o.repair_rounds.emplace()) = static_cast<int>(x);
     } else if(a == "--cubes") {
       if(!(v = value(i))) return std::nullopt;
@@ -392,6 +397,7 @@ int run(int argc, char** argv)
               .sliding_sweeps(o.sliding_sweeps.value_or(M3::defaults::sliding_sweeps))
               .repair_rounds(o.repair_rounds.value_or(M3::defaults::repair_rounds))
               .tolerance_retries(o.tolerance_retries.value_or(M3::defaults::tolerance_retries))
+              .quality_refinement_rounds(o.quality_rounds.value_or(M3::defaults::quality_refinement_rounds))
               .max_work(o.max_work.value_or(M3::defaults::max_work))
               .cell_size(o.size.value_or(std::numeric_limits<double>::infinity()))
               .boundary_sliding(!o.no_sliding)
@@ -503,7 +509,7 @@ int run(int argc, char** argv)
       "%s: %zu tetrahedra, %zu vertices; %zu boundary triangles and %zu boundary vertices; %d bisection levels; "
       "meccano %s.\n"
       "Inverted tetrahedra: %zu after mapping the boundary, %zu after relocating the inner vertices, %zu after "
-      "optimization (%d sweeps with the boundary fixed, %d sliding, %d repair rounds).\n"
+      "optimization (%d sweeps with the boundary fixed, %d sliding, %d repair rounds, %d quality rounds).\n"
       "Mean ratio: min %.3f, mean %.3f; %zu below 0.1, %zu below 0.2, %zu below 0.3. Dihedral angles %.1f to %.1f degrees.\n"
       "Tolerance %.4g (%.4g of the bounding-box diagonal); %s.\n"
       "Seconds: read and check %.2f; placement %.2f, partition %.2f, face maps %.2f, refinement %.2f, mapping %.2f, "
@@ -511,7 +517,8 @@ int run(int argc, char** argv)
       o.input.c_str(), result.quality.tetrahedra, result.quality.vertices, result.boundary.boundary_triangles,
       result.boundary.boundary_vertices,
       result.levels, meccano_name(result).c_str(), result.inverted_after_mapping, result.inverted_after_relocation, result.inverted_after_optimization,
-      result.untangling.sweeps, result.sliding.sweeps, result.repair_rounds, q.min_mean_ratio, q.mean_mean_ratio,
+      result.untangling.sweeps, result.sliding.sweeps, result.repair_rounds,
+      result.quality_refinement.rounds, q.min_mean_ratio, q.mean_mean_ratio,
       q.below_0_1, q.below_0_2, q.below_0_3, q.min_dihedral_angle, q.max_dihedral_angle, result.tolerance,
       result.tolerance / result.bounding_box_diagonal, distance,
       check_seconds, result.seconds_of(M3::Meccano_stage::PLACEMENT),

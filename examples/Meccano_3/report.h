@@ -198,6 +198,14 @@ inline void write_json(Json_writer& w, const char* key, const Meccano_result& r)
   write_json(w, "optimization_sliding_boundary", r.sliding);
   write_global_untangling_json(w, r.global_untangling);
   w.value("repair_rounds", r.repair_rounds).value("repaired_tetrahedra", r.repaired_tetrahedra);
+  const Quality_refinement_report& qr = r.quality_refinement;
+  w.begin_object("quality_refinement")
+    .value("rounds", qr.rounds)
+    .value("refined_tetrahedra", qr.refined_tetrahedra)
+    .value("min_quality_before", qr.min_quality_before)
+    .value("min_quality_after", qr.min_quality_after)
+    .value("seconds", qr.seconds)
+    .end_object();
   w.value("tetrahedra", r.quality.tetrahedra)
     .value("vertices", r.quality.vertices)
     .value("boundary_triangles", r.boundary.boundary_triangles)

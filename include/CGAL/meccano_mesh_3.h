@@ -41,7 +41,8 @@ vertices' points on the cube [0,1]^3 (the volume parameterization) go to the nam
 6. relocate the inner vertices at the discrete harmonic extension of the boundary;
 7. untangle and smooth simultaneously, first with the boundary fixed, then with the boundary vertices
    sliding on the surface in their cube-face coordinates; tetrahedra still inverted are bisected
-   (keeping the mesh nested) and optimized again.
+   (keeping the mesh nested) and optimized again; when the minimum quality stays low, the worst
+   tetrahedra are bisected and optimized around in the same way while it rises.
 
 Every cell of the result is in subdomain 1 and every boundary facet carries the id of its cube face as
 surface patch index (1 = +X, 2 = -X, 3 = +Y, 4 = -Y, 5 = +Z, 6 = -Z). The triangulation is valid but not
@@ -188,6 +189,18 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
       (the root of a thin ear), and a finer mesh falls differently; the result's `tolerance` is the one met}
     \cgalParamType{`int`, from 0 to 10}
     \cgalParamDefault{1}
+  \cgalParamNEnd
+  \cgalParamNBegin{quality_refinement_rounds}
+    \cgalParamDescription{when the valid mesh kept has a minimum mean ratio below `retry_quality`, its worst
+      tetrahedra are bisected, with those conformity needs, and the vertices around the new ones optimized,
+      in rounds while the minimum rises, up to this many: where a thin part or a bend is crossed by too few
+      tetrahedra the optimizer can only flatten them, and the bisection adds vertices there (new boundary
+      vertices on the surface through phi). A round is kept when it raises the minimum and lowers the mean
+      quality by 0.005 at most; otherwise it is undone and the next choice is tried (the tetrahedra below the
+      lower of `retry_quality` and 1.5 times the minimum, then 1.2 times it, then all those at their
+      vertices). The result's `quality_refinement` has its figures}
+    \cgalParamType{`int`, at least 0}
+    \cgalParamDefault{8}
   \cgalParamNEnd
   \cgalParamNBegin{max_work}
     \cgalParamDescription{a bound on the optimizer's work, repairs included: its vertex visits, per vertex of

@@ -120,6 +120,10 @@ add_test(NAME cli_tolerance_retries_usage_error
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--tolerance-retries;11;x.off"
                  -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=--tolerance-retries must be a whole number from 0 to 10, not '11'"
                  -P ${MECCANO_EXPECT_RUN})
+add_test(NAME cli_quality_rounds_usage_error
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--quality-rounds;-1;x.off"
+                 -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=--quality-rounds must be a whole number from 0 to 100000, not '-1'"
+                 -P ${MECCANO_EXPECT_RUN})
 # A failed run says where it failed and writes its report, but no mesh.
 add_test(NAME cli_failure_writes_its_report_and_no_mesh
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI}

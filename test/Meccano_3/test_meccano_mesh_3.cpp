@@ -32,13 +32,12 @@ struct Meshed
   M3::Tetrahedron_soup<Point> soup, cube;
 };
 
-std::unique_ptr<Meshed> mesh(const Mesh& surface, double relative_tolerance)
+template <class NamedParameters>
+std::unique_ptr<Meshed> mesh(const Mesh& surface, const NamedParameters& np)
 {
   auto m = std::make_unique<Meshed>();
   boost::unordered_map<C3T3::Vertex_handle, Point> cube_of;
-  m->result = CGAL::meccano_mesh_3(surface, m->c3t3,
-                                   M3::parameters::relative_tolerance(relative_tolerance)
-                                     .parameterization_map(boost::make_assoc_property_map(cube_of)));
+  m->result = CGAL::meccano_mesh_3(surface, m->c3t3, np.parameterization_map(boost::make_assoc_property_map(cube_of)));
   if(!m->result.success()) return m;
   boost::unordered_map<C3T3::Vertex_handle, std::uint32_t> index;
   M3::c3t3_to_tetrahedron_soup(m->c3t3, m->soup, &index);
@@ -46,6 +45,10 @@ std::unique_ptr<Meshed> mesh(const Mesh& surface, double relative_tolerance)
   EXPECT_EQ(cube_of.size(), index.size());
   for(const auto& [v, i] : index) m->cube.points[i] = cube_of.at(v);
   return m;
+}
+std::unique_ptr<Meshed> mesh(const Mesh& surface, double relative_tolerance)
+{
+  return mesh(surface, M3::parameters::relative_tolerance(relative_tolerance));
 }
 
 // Everything the method promises about a successful run.
@@ -161,7 +164,8 @@ TEST(MeccanoMesh3, BadInputIsAnErrorAndNothingElse)
             M3::Error_code::REFINEMENT_LIMIT_REACHED);
   const std::pair<M3::Meccano_result, const char*> refused[] = {
     {CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::sliding_sweeps(-1)), "sliding_sweeps"},
-    {CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::repair_rounds(-1)), "repair_rounds"}};
+    {CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::repair_rounds(-1)), "repair_rounds"},
+    {CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::quality_refinement_rounds(-1)), "quality_refinement_rounds"}};
   for(const auto& [run, option] : refused) {
     EXPECT_EQ(run.status, M3::Error_code::INVALID_PARAMETER);
     EXPECT_NE(run.message.find(option), std::string::npos) << run.message;
@@ -432,6 +436,38 @@ TEST(MeccanoMesh3, TangledMeccanosRetriedAtATighterTolerance)
     EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::tolerance_retries(bad)).status, M3::Error_code::INVALID_PARAMETER);
 }
 
+// A valid mesh whose minimum quality is below `retry_quality` has its worst tetrahedra bisected and
+// optimized around while the minimum rises: a star blob left with a poor minimum by a single sweep of
+// the optimizer gets it raised, and every promise still holds; a mesh at `retry_quality` is left as it is.
+TEST(MeccanoMesh3, WorstTetrahedraRefinedWhileTheMinimumRises)
+{
+  const Mesh blob = accepted(star_blob(3));
+  const auto on_cube = M3::parameters::tolerance(0.01).meccano_cubes(std::array<int, 3>{1, 1, 1});
+  const auto one_sweep = on_cube.max_sweeps(1).sliding_sweeps(0);
+  const auto plain = mesh(blob, one_sweep.quality_refinement_rounds(0));
+  ASSERT_TRUE(plain->result.success()) << plain->result.message;
+  ASSERT_LT(plain->result.quality.min_mean_ratio, M3::defaults::retry_quality);
+  EXPECT_EQ(plain->result.quality_refinement.rounds, 0);
+  const auto refined = mesh(blob, one_sweep);
+  const M3::Quality_refinement_report& r = refined->result.quality_refinement;
+  EXPECT_NEAR(r.min_quality_before, plain->result.quality.min_mean_ratio, 1e-9);
+  ASSERT_GE(r.rounds, 1);
+  EXPECT_LE(r.rounds, M3::defaults::quality_refinement_rounds);
+  EXPECT_GT(r.min_quality_after, r.min_quality_before + 0.02);
+  EXPECT_NEAR(refined->result.quality.min_mean_ratio, r.min_quality_after, 1e-9);
+  EXPECT_GT(r.refined_tetrahedra, 0u);
+  EXPECT_GT(refined->result.quality.tetrahedra, plain->result.quality.tetrahedra);
+  expect_valid(*refined, blob, "star blob refined where its quality is poorest", r.min_quality_after - 1e-9);
+  const auto usual = mesh(blob, on_cube);
+  ASSERT_TRUE(usual->result.success()) << usual->result.message;
+  const M3::Quality_refinement_report& none = usual->result.quality_refinement;
+  EXPECT_GE(usual->result.quality.min_mean_ratio, M3::defaults::retry_quality);
+  EXPECT_EQ(none.rounds, 0);
+  EXPECT_EQ(none.refined_tetrahedra, 0u);
+  EXPECT_EQ(none.min_quality_after, none.min_quality_before);
+  EXPECT_NEAR(none.min_quality_before, usual->result.quality.min_mean_ratio, 1e-9);
+}
+
 // A CAD solid turned off the coordinate axes (a square spool, sharp concave edges around its shaft):
 // meshed first along its faces, with its faces as the patches, valid and within the tolerance.
 TEST(MeccanoMesh3, CadSolidMeshedAlongItsFaces)
@@ -479,9 +515,10 @@ struct Known_exception
 const std::map<std::string, Known_exception>& known_exceptions()
 {
   static const char* pocket = "a CAD block with a pocket and steps: flattened tetrahedra at its concave edges";
-  static const char* bend = "bent and elongated: nearly flat tetrahedra in the bend, every box fails in the partition";
+  static const char* bend = "bent and elongated: flat tetrahedra in the bend where the cube's partition puts it, every box "
+                            "fails in the partition";
   static const std::map<std::string, Known_exception> exceptions = {
-    {"oblong.off", {0.05, pocket}}, {"oblong-shuffled.off", {0.05, pocket}}, {"u.off", {0.0002, bend}}};
+    {"oblong.off", {0.05, pocket}}, {"oblong-shuffled.off", {0.05, pocket}}, {"u.off", {0.05, bend}}};
   return exceptions;
 }
 

@@ -122,6 +122,8 @@ std::string read_settings(const NamedParameters& np, Meccano_settings& settings)
   settings.sliding_sweeps = choose_parameter(get_parameter(np, mnp::sliding_sweeps), defaults::sliding_sweeps);
   settings.repair_rounds = choose_parameter(get_parameter(np, mnp::repair_rounds), defaults::repair_rounds);
   settings.tolerance_retries = choose_parameter(get_parameter(np, mnp::tolerance_retries), defaults::tolerance_retries);
+  settings.quality_refinement_rounds =
+    choose_parameter(get_parameter(np, mnp::quality_refinement_rounds), defaults::quality_refinement_rounds);
   settings.max_work = choose_parameter(get_parameter(np, mnp::max_work), defaults::max_work);
   const auto& c = settings.center;
   const std::pair<bool, const char*> checks[] = {
@@ -140,6 +142,7 @@ std::string read_settings(const NamedParameters& np, Meccano_settings& settings)
     {settings.sliding_sweeps >= 0, "sliding_sweeps"},
     {settings.repair_rounds >= 0, "repair_rounds"},
     {settings.tolerance_retries >= 0 && settings.tolerance_retries <= 10, "tolerance_retries"},
+    {settings.quality_refinement_rounds >= 0, "quality_refinement_rounds"},
     {settings.max_work >= 0, "max_work"}};
   std::string out_of_range;
   for(const auto& [in_range, name] : checks)
@@ -513,10 +516,11 @@ private:
     boundary_sliding_ = settings.boundary_sliding;
     sliding_tolerance_ = settings.internal_tolerance(result.tolerance);
     surface_error_ = settings.surface_error;
-    if(result.status == Error_code::SUCCESS && cell_size) {
-      refine_to_size(cell_size, settings, result);
+    // 8. The refinements of the optimized mesh: to the cell size, then where its quality is poorest.
+    if(result.status == Error_code::SUCCESS && cell_size) refine_to_size(cell_size, settings, result);
+    if(result.status == Error_code::SUCCESS && settings.quality_refinement_rounds > 0) refine_worst(settings, result);
+    if(result.status == Error_code::SUCCESS)
       for(Nested_index e : volume_.leaves.elements) result.levels = std::max(result.levels, int(volume_.nested.element(e).level));
-    }
     to_input_units(result);
     if(result.status != Error_code::SUCCESS) return finish(result.status, "");
 
@@ -532,10 +536,105 @@ private:
                       " after mapping the boundary, " + std::to_string(result.inverted_after_relocation) +
                       " after relocating the inner vertices); " +
                       internal::where_inverted(soup.points, soup.tetrahedra, volume_.leaves.vertex_face));
-    generation_.assign(volume_.nested.element_index_end(), 0);
-    birth_.assign(volume_.nested.vertex_index_end(), 0);
+    restart_history();
     result.message = "meshed: " + std::to_string(result.quality.tetrahedra) + " tetrahedra, " + std::to_string(result.quality.vertices) + " vertices";
     return finish(Error_code::SUCCESS, "");
+  }
+
+  // The mesh of `build()`: no tetrahedron made by a `refine()` yet.
+  void restart_history()
+  {
+    generation_.assign(volume_.nested.element_index_end(), 0);
+    birth_.assign(volume_.nested.vertex_index_end(), 0);
+    history_.clear();
+    generations_ = 0;
+  }
+
+  // A valid mesh whose minimum quality is below `settings.retry_quality`: its worst tetrahedra are
+  // bisected and optimized around as `refine()` does, in rounds while the minimum rises. Where a thin
+  // part is crossed by too few tetrahedra the optimizer can only flatten them; a bisection adds
+  // vertices there (on the surface through phi at the boundary). A round is kept when it raises the
+  // minimum and lowers the mean by `quality_refinement_mean_loss` at most; otherwise it is undone and
+  // the next choice of tetrahedra is tried (`worst_tetrahedra()`), until none is kept.
+  void refine_worst(const internal::Meccano_settings& settings, Meccano_result& result)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    Quality_refinement_report& report = result.quality_refinement;
+    restart_history();
+    Quality_figures now = quality_figures();
+    report.min_quality_before = report.min_quality_after = now.minimum;
+    for(int choice = 0; choice < worst_choices && report.rounds < settings.quality_refinement_rounds &&
+                        now.minimum < settings.retry_quality && !(settings.stop_requested && settings.stop_requested());) {
+      const std::vector<Index> worst = worst_tetrahedra(choice, settings.retry_quality, now.minimum);
+      if(double(number_of_tetrahedra() + 2 * worst.size()) > tetrahedra_limit(settings)) break;
+      Adaptation_report round;
+      refine_cells(worst, round);
+      if(!round.success()) { // undone
+        ++choice;
+        continue;
+      }
+      const Quality_figures after = quality_figures();
+      if(!(after.minimum > now.minimum) || after.mean < now.mean - quality_refinement_mean_loss) {
+        undo_last_refinement();
+        ++choice;
+        continue;
+      }
+      ++report.rounds;
+      report.refined_tetrahedra += worst.size();
+      report.min_quality_after = after.minimum;
+      now = after;
+      choice = 0;
+    }
+    restart_history();
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.seconds_of(Meccano_stage::OPTIMIZATION) += report.seconds;
+  }
+
+  struct Quality_figures
+  {
+    double minimum = 1, mean = 1;
+  };
+  Quality_figures quality_figures() const
+  {
+    Quality_figures f;
+    double sum = 0;
+    for(const auto& q : volume_.leaves.tetrahedra) {
+      const double m = quality_of(q);
+      f.minimum = std::min(f.minimum, m);
+      sum += m;
+    }
+    if(!volume_.leaves.tetrahedra.empty()) f.mean = sum / double(volume_.leaves.tetrahedra.size());
+    return f;
+  }
+  double quality_of(const std::array<Index, 4>& q) const
+  {
+    const auto& p = volume_.positions;
+    return internal::signed_mean_ratio(p[q[0]], p[q[1]], p[q[2]], p[q[3]]);
+  }
+
+  // The tetrahedra a round of `refine_worst()` bisects, by `choice`: those below the lower of `target`
+  // and 1.5 times the `minimum`, or 1.2 times it, or the tetrahedra at the vertices of the latter.
+  std::vector<Index> worst_tetrahedra(int choice, double target, double minimum) const
+  {
+    const double bound = std::min(target, (choice == 0 ? 1.5 : 1.2) * minimum);
+    const auto& tets = volume_.leaves.tetrahedra;
+    std::vector<Index> worst;
+    std::vector<char> at_worst(number_of_vertices(), 0);
+    for(Index t = 0; t < tets.size(); ++t)
+      if(quality_of(tets[t]) < bound) {
+        worst.push_back(t);
+        for(Index v : tets[t]) at_worst[v] = 1;
+      }
+    return choice == 2 ? tetrahedra_at(at_worst) : worst;
+  }
+
+  // The most tetrahedra a refinement after the optimization may make (the memory limit as a number of
+  // tetrahedra, see `bytes_per_tetrahedron`).
+  static double tetrahedra_limit(const internal::Meccano_settings& settings)
+  {
+    double limit = double(settings.max_tetrahedra);
+    if(settings.max_memory > 0) limit = std::min(limit, settings.max_memory / internal::bytes_per_tetrahedron);
+    return limit;
   }
 
   // The bisections that `cell_size` asks for, after the optimization: each tetrahedron whose longest
@@ -583,10 +682,8 @@ private:
         growth += std::ldexp(1., std::min(m, 60));
       }
       if(marks.empty()) return;
-      // The limits of the refinement to the surface (the memory one as a number of tetrahedra, see
-      // `bytes_per_tetrahedron`), checked before the mesh grows.
-      double limit = double(settings.max_tetrahedra);
-      if(settings.max_memory > 0) limit = std::min(limit, settings.max_memory / bytes_per_tetrahedron);
+      // The limits, checked before the mesh grows.
+      const double limit = tetrahedra_limit(settings);
       if(double(number_of_tetrahedra()) - double(marks.size()) + growth > limit) {
         result.status = Error_code::REFINEMENT_LIMIT_REACHED;
         result.message = "the cell size needs more than " + std::to_string(std::size_t(limit)) +
@@ -940,6 +1037,9 @@ private:
   static constexpr int local_sweeps = 30;
   // Rounds of bisecting new boundary triangles still off the surface (each halves them every three).
   static constexpr int max_tolerance_rounds = 60;
+  // `refine_worst()`: its choices of tetrahedra, and the mean quality a round may lose.
+  static constexpr int worst_choices = 3;
+  static constexpr double quality_refinement_mean_loss = 0.005;
 
   Meccano_result result_;
   internal::Unit_box unit_;

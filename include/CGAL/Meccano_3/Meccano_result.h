@@ -383,6 +383,18 @@ struct Boundary_check
 };
 
 /// \ingroup PkgMeccano3Reports
+/// The bisections of the worst tetrahedra of a valid mesh whose minimum quality is below `retry_quality`
+/// (`quality_refinement_rounds`), each round optimized around its new vertices.
+struct Quality_refinement_report
+{
+  int rounds = 0;                     ///< rounds kept (the others are undone)
+  std::size_t refined_tetrahedra = 0; ///< the tetrahedra bisected in those rounds
+  double min_quality_before = 0;      ///< the minimum mean ratio before the first round
+  double min_quality_after = 0;
+  double seconds = 0;
+};
+
+/// \ingroup PkgMeccano3Reports
 /// One meccano tried by `meccano_mesh_3()`: its cells, how it ended and the minimum quality reached.
 struct Meccano_attempt
 {
@@ -423,6 +435,7 @@ struct Meccano_result
   std::vector<Global_untangling_report> global_untangling; ///< each run of the global untangler
   int repair_rounds = 0;               ///< local bisections of tetrahedra left inverted
   std::size_t repaired_tetrahedra = 0;
+  Quality_refinement_report quality_refinement;
   Mesh_quality quality;                ///< of the final mesh, with its numbers of tetrahedra and vertices
   Boundary_check boundary;             ///< of the final mesh, with its numbers of boundary triangles and vertices
   int levels = 0;                      ///< the deepest bisection level

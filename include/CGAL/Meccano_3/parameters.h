@@ -41,6 +41,7 @@ namespace internal_np {
   X(sliding_sweeps)                                                                                   \
   X(repair_rounds)                                                                                    \
   X(tolerance_retries)                                                                                \
+  X(quality_refinement_rounds)                                                                        \
   X(max_work)                                                                                         \
   X(cell_size)                                                                                        \
   X(parameterization_map)                                                                             \
@@ -100,6 +101,9 @@ constexpr int repair_rounds = 3;
 /// times `retry_tolerance_factor`, up to this many times.
 constexpr int tolerance_retries = 1;
 constexpr double retry_tolerance_factor = 0.8;
+/// A valid mesh whose minimum mean ratio is below `retry_quality` has its worst tetrahedra bisected and
+/// optimized around, up to this many rounds, while the minimum rises.
+constexpr int quality_refinement_rounds = 8;
 /// A solid whose longest extent along the meccano's axes is at least this many times its shortest
 /// gets a box meccano (`meccano_cubes_for()`).
 constexpr double box_elongation = 3.;

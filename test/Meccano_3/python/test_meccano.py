@@ -119,6 +119,19 @@ def test_a_tangled_run_is_retried_at_a_tighter_tolerance():
         assert ("at 0.8 of the tolerance: inverted_tetrahedra" in str(error.value)) == (retries == 1), str(error.value)
 
 
+def test_the_quality_refinement_rounds_are_an_option():
+    # sphere.off's mesh is above retry_quality: no round, its minimum in the report; a negative number
+    # of rounds is refused.
+    surface = os.path.join(DATA, "sphere.off")
+    stats = meccano.mesh_file(surface, quality_refinement_rounds=3)["stats"]
+    report, minimum = stats["quality_refinement"], stats["quality"]["min_mean_ratio"]
+    assert minimum >= 0.15 and report["rounds"] == 0 and report["refined_tetrahedra"] == 0
+    assert abs(report["min_quality_before"] - minimum) < 1e-9 and report["min_quality_after"] == report["min_quality_before"]
+    with pytest.raises(meccano.MeccanoError) as error:
+        meccano.mesh_file(surface, quality_refinement_rounds=-1)
+    assert error.value.code == "invalid_parameter" and "quality_refinement_rounds" in str(error.value)
+
+
 def test_the_interpreter_runs_while_meshing():
     ticks = []
     done = threading.Event()

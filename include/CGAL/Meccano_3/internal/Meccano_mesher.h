@@ -178,6 +178,7 @@ struct Meccano_settings
   int sliding_sweeps = defaults::sliding_sweeps;
   int repair_rounds = defaults::repair_rounds;
   int tolerance_retries = defaults::tolerance_retries;
+  int quality_refinement_rounds = defaults::quality_refinement_rounds;
   double retry_tolerance_factor = defaults::retry_tolerance_factor;
   double quality_power = 6.;  // p of the last sweeps, which raise the minimum quality
   // On a valid mesh, last, sweeps with these powers over the tetrahedra of quality below `max_min_band`
