@@ -458,6 +458,12 @@ TEST(MeccanoMesh3, WorstTetrahedraRefinedWhileTheMinimumRises)
   EXPECT_GT(r.refined_tetrahedra, 0u);
   EXPECT_GT(refined->result.quality.tetrahedra, plain->result.quality.tetrahedra);
   expect_valid(*refined, blob, "star blob refined where its quality is poorest", r.min_quality_after - 1e-9);
+  // The same mesh again, bit for bit (its rounds undo and redo bisections).
+  const auto again = mesh(blob, one_sweep);
+  ASSERT_EQ(again->soup.points.size(), refined->soup.points.size());
+  EXPECT_TRUE(again->soup.points == refined->soup.points);
+  EXPECT_TRUE(again->soup.tetrahedra == refined->soup.tetrahedra);
+  EXPECT_EQ(again->result.quality_refinement.rounds, r.rounds);
   const auto usual = mesh(blob, on_cube);
   ASSERT_TRUE(usual->result.success()) << usual->result.message;
   const M3::Quality_refinement_report& none = usual->result.quality_refinement;
