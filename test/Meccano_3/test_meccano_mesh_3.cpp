@@ -464,6 +464,11 @@ TEST(MeccanoMesh3, WorstTetrahedraRefinedWhileTheMinimumRises)
   EXPECT_TRUE(again->soup.points == refined->soup.points);
   EXPECT_TRUE(again->soup.tetrahedra == refined->soup.tetrahedra);
   EXPECT_EQ(again->result.quality_refinement.rounds, r.rounds);
+  // Capped at the levels the mesh already has: the rounds stay within max_level, and the minimum
+  // still does not fall.
+  const auto capped = mesh(blob, one_sweep.max_level(plain->result.levels));
+  expect_valid(*capped, blob, "star blob refined within max_level", plain->result.quality.min_mean_ratio - 1e-9);
+  EXPECT_EQ(capped->result.levels, plain->result.levels);
   const auto usual = mesh(blob, on_cube);
   ASSERT_TRUE(usual->result.success()) << usual->result.message;
   const M3::Quality_refinement_report& none = usual->result.quality_refinement;

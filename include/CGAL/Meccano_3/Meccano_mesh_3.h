@@ -567,9 +567,10 @@ private:
                         now.minimum < settings.retry_quality && !(settings.stop_requested && settings.stop_requested());) {
       const std::vector<Index> worst = worst_tetrahedra(choice, settings.retry_quality, now.minimum);
       if(double(number_of_tetrahedra() + 2 * worst.size()) > tetrahedra_limit(settings)) break;
+      const std::size_t before = number_of_tetrahedra();
       Adaptation_report round;
       refine_cells(worst, round);
-      if(!round.success()) { // undone
+      if(!round.success() || number_of_tetrahedra() == before) { // undone, or each one at max_level
         ++choice;
         continue;
       }
