@@ -281,9 +281,10 @@ TEST(MeccanoMesh3, AnAcceptedDiagnosisIsNotCheckedAgain)
   EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
 }
 
-// The method computes a solid of extreme size in a unit box: copies scaled by 2^60 and 2^-60 get the
-// same mesh, scaled, bit for bit, and so does CGAL's sphere scaled by 2^-38 (left in its units, its face
-// maps folded). A memory limit stops the refinement before it grows; a caller can stop a run.
+// The method computes every solid in a unit box: copies scaled by 2^60 and 2^-60 get the same mesh,
+// scaled, bit for bit, and so does CGAL's sphere in its units and scaled by 2^-38 (where its face maps
+// folded when solved in its units). A memory limit stops the refinement before it grows; a caller can
+// stop a run.
 TEST(MeccanoMesh3, UnitsMemoryLimitAndStop)
 {
   const Mesh surface = accepted(star_blob(3));
@@ -311,7 +312,7 @@ TEST(MeccanoMesh3, UnitsMemoryLimitAndStop)
     EXPECT_EQ(std::ldexp(ra.placement.size, large - small), rb.placement.size);
   };
   expect_same_mesh(surface, -60, 60);
-  expect_same_mesh(accepted_file("sphere.off"), -60, -38);
+  expect_same_mesh(accepted_file("sphere.off"), -38, 0);
 
   C3T3 c3t3;
   const auto limited = CGAL::meccano_mesh_3(surface, c3t3, M3::parameters::relative_tolerance(1e-5).max_memory(1e7));
@@ -334,6 +335,48 @@ TEST(MeccanoMesh3, UnitsMemoryLimitAndStop)
   EXPECT_EQ(stopped.status, M3::Error_code::INTERRUPTED);
   EXPECT_EQ(stages.back(), M3::Meccano_stage::FACE_MAPS) << "no stage after the request";
   EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
+}
+
+// Factors that are not powers of two round every coordinate, so the decisions of a symmetric solid
+// (its equally far centres, its equally short borders) must not follow the rounding: CGAL's sphere
+// scaled by 1e-100, 1e-9, 1e9 and 1e100, or moved by 1e12 (against that copy moved back, an exact
+// subtraction), gets the mesh of the unmoved copy, moved: the same tetrahedra, the points to 1e-9 of
+// the size (to two units in the last place near 1e12) and the qualities to 1e-9.
+TEST(MeccanoMesh3, SphereMeshedAlikeAtAnyScaleAndOffset)
+{
+  auto moved = [](Mesh m, double scale, double offset) {
+    for(auto v : vertices(m)) {
+      const Point& p = m.point(v);
+      m.point(v) = Point(p.x() * scale + offset, p.y() * scale + offset, p.z() * scale + offset);
+    }
+    return m;
+  };
+  const auto options = M3::parameters::relative_tolerance(M3::defaults::relative_tolerance);
+  auto expect_alike = [&](const Mesh& a_surface, double scale, double offset, double point_tolerance) {
+    const auto a = mesh(a_surface, options), b = mesh(moved(a_surface, scale, offset), options);
+    const std::string name = "x " + std::to_string(scale) + " + " + std::to_string(offset);
+    ASSERT_TRUE(a->result.success() && b->result.success()) << name << ": " << a->result.message << b->result.message;
+    ASSERT_EQ(a->soup.points.size(), b->soup.points.size()) << name;
+    EXPECT_TRUE(a->soup.tetrahedra == b->soup.tetrahedra) << name;
+    M3::Tetrahedron_soup<Point> a_moved = a->soup;
+    double apart = 0;
+    for(std::size_t i = 0; i < a->soup.points.size(); ++i) {
+      const Point& p = a->soup.points[i];
+      a_moved.points[i] = Point(p.x() * scale + offset, p.y() * scale + offset, p.z() * scale + offset);
+      for(int k = 0; k < 3; ++k) apart = std::max(apart, std::abs(b->soup.points[i][k] - a_moved.points[i][k]));
+    }
+    EXPECT_LE(apart, point_tolerance * scale) << name;
+    // Measured where the user gets them, on the output's points: near 1e12 those carry 2^-13.
+    const M3::Mesh_quality q = M3::measure_mesh_quality(a_moved.points, a_moved.tetrahedra);
+    EXPECT_NEAR(q.min_mean_ratio, b->result.quality.min_mean_ratio, 1e-9) << name;
+    EXPECT_NEAR(q.mean_mean_ratio, b->result.quality.mean_mean_ratio, 1e-9) << name;
+    EXPECT_NEAR(a->result.quality.min_mean_ratio, q.min_mean_ratio, offset == 0 ? 1e-9 : 1e-3) << name;
+    EXPECT_NEAR(a->result.tolerance * scale, b->result.tolerance, 1e-9 * a->result.tolerance * scale) << name;
+  };
+  const Mesh sphere = accepted_file("sphere.off"); // radius 0.5
+  for(double scale : {1e-100, 1e-9, 1e9, 1e100}) expect_alike(sphere, scale, 0., 1e-9);
+  const Mesh far = moved(sphere, 1., 1e12);
+  expect_alike(moved(far, 1., -1e12), 1., 1e12, std::ldexp(1., -12));
 }
 
 // An elongated solid starts on a box meccano; one can be asked for by hand; the meccanos tried are

@@ -261,7 +261,9 @@ Meccano_placement place_meccano(const TriangleMesh& tm, bool principal_axes = tr
     const Point p(x, y, z);
     if(inside(p) != CGAL::ON_BOUNDED_SIDE) return;
     const double d = tree.squared_distance(p);
-    if(d > best) {
+    // Farther by a relative 1e-9 (2e-9 squared): the samples of a symmetric solid that are equally
+    // far tie whatever the rounding of its units, and the first in grid order keeps its place.
+    if(d > best * (1 + 2e-9)) {
       best = d;
       placement.center = {x, y, z};
     }

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <queue>
@@ -490,32 +491,83 @@ inline Partition_check check_partition(const Triangle_surface& s, const std::vec
   return c;
 }
 
+// The length of a border path and, between paths of equal length, how far its vertices stray from
+// the chord c0 c1, both counted in `quantum`s: integers, so that the paths of a symmetric solid that
+// are equally short tie exactly whatever the rounding of its units, and the tie goes to the path
+// that hugs the chord (on a flat, regularly triangulated patch, the staircase along the cube edge's
+// line rather than one around a corner of the grid), then to the smaller vertex.
+struct Border_path_cost
+{
+  std::int64_t length = INT64_MAX, deviation = INT64_MAX;
+  bool operator<(const Border_path_cost& o) const
+  {
+    return length != o.length ? length < o.length : deviation < o.deviation;
+  }
+  bool operator>(const Border_path_cost& o) const { return o < *this; }
+};
+
+// The quanta of `Border_path_cost`: powers of two (exact in any units) about 2^-30 of the longest edge
+// for the lengths and of the surface's extent for the deviations, so that a path's sums, over at
+// most 2^32 vertices, stay below 2^62.
+struct Border_quanta
+{
+  double length = 1, deviation = 1;
+  explicit Border_quanta(const Triangle_surface& s)
+  {
+    double longest = 0;
+    for(std::uint32_t h = 0; h < 3 * s.triangles.size(); ++h)
+      longest = std::max(longest, norm(s.points[s.target(h)] - s.points[s.source(h)]));
+    Vec3 low = s.points.front(), high = low;
+    for(const Vec3& p : s.points)
+      for(int k = 0; k < 3; ++k) {
+        low[k] = std::min(low[k], p[k]);
+        high[k] = std::max(high[k], p[k]);
+      }
+    const double extent = norm(high - low);
+    int exponent = 0;
+    std::frexp(longest, &exponent);
+    length = std::ldexp(1., exponent - 30);
+    std::frexp(extent, &exponent);
+    deviation = std::ldexp(1., exponent - 30);
+  }
+};
+
 // The shortest edge path from vertex c0 to c1 through the `inside` vertices, along edges of two
-// triangles of the region: `from[v]` is the halfedge that reaches v (none if unreached).
+// triangles of the region (by `Border_path_cost`): `from[v]` is the halfedge that reaches v (none if
+// unreached).
 template <class InRegion>
 void shortest_path_in_region(const Triangle_surface& s, const InRegion& in_region, const std::vector<char>& inside,
-                             std::uint32_t c0, std::uint32_t c1, std::vector<double>& distance,
-                             std::vector<std::uint32_t>& from)
+                             std::uint32_t c0, std::uint32_t c1, const Border_quanta& quantum,
+                             std::vector<Border_path_cost>& cost, std::vector<std::uint32_t>& from)
 {
-  std::fill(distance.begin(), distance.end(), INFINITY);
+  std::fill(cost.begin(), cost.end(), Border_path_cost{});
   std::fill(from.begin(), from.end(), Triangle_surface::none);
-  using Entry = std::pair<double, std::uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  distance[c0] = 0;
-  queue.push({0., c0});
+  const Vec3 a = s.points[c0], chord = s.points[c1] - a;
+  const double chord2 = dot(chord, chord);
+  auto deviation = [&](std::uint32_t w) {
+    const Vec3 d = s.points[w] - a;
+    const double t = chord2 > 0 ? std::clamp(dot(d, chord) / chord2, 0., 1.) : 0.;
+    return std::int64_t(std::llround(norm(d - t * chord) / quantum.deviation));
+  };
+  using Entry = std::pair<Border_path_cost, std::uint32_t>;
+  auto later = [](const Entry& x, const Entry& y) { return y.first < x.first || (!(x.first < y.first) && x.second > y.second); };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> queue(later);
+  cost[c0] = {0, 0};
+  queue.push({cost[c0], c0});
   while(!queue.empty()) {
     const auto [d, u] = queue.top();
     queue.pop();
-    if(d > distance[u] || u == c1) continue;
+    if(cost[u] < d || u == c1) continue;
     const std::uint32_t start = s.out_halfedge[u];
     std::uint32_t h = start;
     do {
       const std::uint32_t w = s.target(h);
       if((inside[w] || w == c1) && in_region(Triangle_surface::face(h)) &&
          in_region(Triangle_surface::face(s.opposite[h]))) {
-        const double dw = d + norm(s.points[w] - s.points[u]);
-        if(dw < distance[w]) {
-          distance[w] = dw;
+        const Border_path_cost dw{d.length + std::llround(norm(s.points[w] - s.points[u]) / quantum.length),
+                                  d.deviation + deviation(w)};
+        if(dw < cost[w]) {
+          cost[w] = dw;
           from[w] = h;
           queue.push({dw, w});
         }
@@ -566,7 +618,8 @@ inline std::size_t straighten_borders(const Triangle_surface& s, std::vector<std
 {
   const auto& cube = cube_edges();
   std::size_t moved = 0;
-  std::vector<double> distance(s.points.size());
+  const Border_quanta quantum(s);
+  std::vector<Border_path_cost> cost(s.points.size());
   std::vector<std::uint32_t> from(s.points.size());
   std::vector<char> inside(s.points.size()), cut(3 * s.triangles.size());
   std::vector<std::uint8_t> side(s.triangles.size());
@@ -584,7 +637,7 @@ inline std::size_t straighten_borders(const Triangle_surface& s, std::vector<std
       } while(h != start && all);
       inside[v] = all;
     }
-    shortest_path_in_region(s, in_region, inside, c0, c1, distance, from);
+    shortest_path_in_region(s, in_region, inside, c0, c1, quantum, cost, from);
     if(from[c1] == Triangle_surface::none) continue;
     std::fill(cut.begin(), cut.end(), 0);
     for(std::uint32_t v = c1; v != c0; v = s.source(from[v])) cut[from[v]] = cut[s.opposite[from[v]]] = 1;

@@ -14,15 +14,13 @@ namespace CGAL {
 namespace Meccano_3 {
 namespace internal {
 
-// The similarity that takes a bounding box of extreme size (a half-extent beyond 2^-16 .. 2^16) to a
-// half-extent in [1/4, 1/2), so that no finite input overflows or underflows and its units change
-// nothing but rounding; a box of moderate size stays as it is (its mesh is the one it always had). The
-// bound is where the face maps still solve well: their systems mix rows of 1 (the border) with rows of
-// weights in inverse lengths, and a sphere 2^-38 times CGAL's got a folded map when left in its units. The
-// scale is a power of two, 2^-exponent: exact both ways (solids scaled by two powers of two beyond
-// that range get the same mesh, scaled), and the halves below keep every step finite up to the
-// largest double. The box is moved to the origin only when it lies farther from it than 2^30 times its
-// size (the translation rounds every point; there it saves their precision).
+// The similarity that takes a bounding box to a half-extent in [1/4, 1/2), so that no finite input
+// overflows or underflows and its units change nothing but rounding. The scale is a power of two,
+// 2^-exponent: exact both ways (solids scaled by two powers of two get the same mesh, scaled), and the
+// halves below keep every step finite up to the largest double. The face maps need it most: their
+// systems mix rows of 1 (the border) with rows of weights in inverse lengths, whose pivoting follows
+// the units. The box is moved to the origin only when it lies farther from it than 2^30 times its size
+// (the translation rounds every point; there it saves their precision).
 struct Unit_box
 {
   Vec3 center{0., 0., 0.};
@@ -44,7 +42,6 @@ struct Unit_box
     if(half > 0) {
       std::frexp(half, &u.exponent); // half = m 2^exponent, m in [1/2, 1)
       ++u.exponent;
-      if(std::abs(u.exponent) <= 16) u.exponent = 0;
     }
     return u;
   }
