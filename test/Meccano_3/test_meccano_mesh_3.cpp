@@ -482,14 +482,17 @@ TEST(MeccanoMesh3, TangledMeccanosRetriedAtATighterTolerance)
 // A valid mesh whose minimum quality is below `retry_quality` has its worst tetrahedra bisected and
 // optimized around while the minimum rises: a star blob left with a poor minimum by a single sweep of
 // the optimizer gets it raised, and every promise still holds; a mesh at `retry_quality` is left as it is.
+// The single sweep's minimum moves with the rounding (0.12 to 0.19 under other units): the rounds aim
+// at a `retry_quality` of 0.3, above it whatever the rounding.
 TEST(MeccanoMesh3, WorstTetrahedraRefinedWhileTheMinimumRises)
 {
   const Mesh blob = accepted(star_blob(3));
   const auto on_cube = M3::parameters::tolerance(0.01).meccano_cubes(std::array<int, 3>{1, 1, 1});
-  const auto one_sweep = on_cube.max_sweeps(1).sliding_sweeps(0);
+  const double target = 0.3;
+  const auto one_sweep = on_cube.max_sweeps(1).sliding_sweeps(0).retry_quality(target);
   const auto plain = mesh(blob, one_sweep.quality_refinement_rounds(0));
   ASSERT_TRUE(plain->result.success()) << plain->result.message;
-  ASSERT_LT(plain->result.quality.min_mean_ratio, M3::defaults::retry_quality);
+  ASSERT_LT(plain->result.quality.min_mean_ratio, target);
   EXPECT_EQ(plain->result.quality_refinement.rounds, 0);
   const auto refined = mesh(blob, one_sweep);
   const M3::Quality_refinement_report& r = refined->result.quality_refinement;
