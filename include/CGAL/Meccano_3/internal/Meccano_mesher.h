@@ -589,7 +589,7 @@ private:
       // none, epsilon is lowered further where a tiny tetrahedron is left inverted; then the inner vertices
       // around the tangles move all at once (the global untangler); a bisection of the inverted
       // tetrahedra only when that fails too, since it also moves the boundary.
-      bool global_tried = false, spread_due = false;
+      bool global_tried = false, spread_due = false, resliding_tried = false;
       while(r.sliding.inverted_after > 0 && visit_budget_ > 0 && going_on()) {
         const std::size_t before = r.sliding.inverted_after;
         accumulate(r.sliding, run(options));
@@ -604,6 +604,13 @@ private:
           spread_due = false;
           accumulate(r.sliding, run(full));
           continue;
+        }
+        // Stuck: the sliding's full sweeps once more (the boundary spreads further around the
+        // tangles), then the global untangler.
+        if(settings_.boundary_sliding && !resliding_tried) {
+          resliding_tried = true;
+          accumulate(r.sliding, run(full));
+          if(r.sliding.inverted_after < before) continue;
         }
         if(!global_tried) {
           global_tried = true;
