@@ -188,7 +188,7 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
       times: where the tangles form depends on how the refinement falls on the surface's sharpest features
       (the root of a thin ear), and a finer mesh falls differently; the result's `tolerance` is the one met}
     \cgalParamType{`int`, from 0 to 10}
-    \cgalParamDefault{1}
+    \cgalParamDefault{2}
   \cgalParamNEnd
   \cgalParamNBegin{quality_refinement_rounds}
     \cgalParamDescription{when the valid mesh kept has a minimum mean ratio below `retry_quality`, its worst

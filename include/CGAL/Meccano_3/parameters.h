@@ -99,7 +99,7 @@ constexpr int sliding_sweeps = 5;
 constexpr int repair_rounds = 3;
 /// When every meccano leaves tetrahedra inverted, those meccanos are tried again with the tolerance
 /// times `retry_tolerance_factor`, up to this many times.
-constexpr int tolerance_retries = 1;
+constexpr int tolerance_retries = 2;
 constexpr double retry_tolerance_factor = 0.8;
 /// A valid mesh whose minimum mean ratio is below `retry_quality` has its worst tetrahedra bisected and
 /// optimized around, up to this many rounds, while the minimum rises.
