@@ -95,7 +95,7 @@ struct Mesh_options
   std::optional<double> tolerance;
   std::optional<int> threads;
   int max_level, max_sweeps, repair_rounds, tolerance_retries, quality_refinement_rounds;
-  double max_work;
+  double retry_tolerance_factor, max_work;
   bool boundary_sliding;
   std::optional<double> size;
 };
@@ -127,6 +127,7 @@ py::dict mesh_surface(const Surface& surface, const M3::Surface_diagnosis& diagn
                                     .max_sweeps(o.max_sweeps)
                                     .repair_rounds(o.repair_rounds)
                                     .tolerance_retries(o.tolerance_retries)
+                                    .retry_tolerance_factor(o.retry_tolerance_factor)
                                     .quality_refinement_rounds(o.quality_refinement_rounds)
                                     .max_work(o.max_work)
                                     .boundary_sliding(o.boundary_sliding)
@@ -261,12 +262,14 @@ PYBIND11_MODULE(meccano, m)
            m.attr("__dict__"));
   auto options = [](double relative_tolerance, std::optional<double> tolerance, std::optional<int> threads,
                     int max_level, int max_sweeps, int repair_rounds, int tolerance_retries,
-                    int quality_refinement_rounds, double max_work, bool boundary_sliding, std::optional<double> size) {
+                    double retry_tolerance_factor, int quality_refinement_rounds, double max_work,
+                    bool boundary_sliding, std::optional<double> size) {
     if(threads && *threads < 1) throw py::value_error("threads must be at least 1");
     if(size && !(*size > 0 && std::isfinite(*size)))
       throw py::value_error("size must be a positive finite length, not " + std::to_string(*size));
     return Mesh_options{relative_tolerance, tolerance, threads, max_level, max_sweeps, repair_rounds,
-                        tolerance_retries, quality_refinement_rounds, max_work, boundary_sliding, size};
+                        tolerance_retries, quality_refinement_rounds, retry_tolerance_factor, max_work,
+                        boundary_sliding, size};
   };
   const char* returns =
     "Returns a dict of numpy arrays: points (n x 3), tetrahedra (m x 4, positively oriented), cube_points (n x "
@@ -281,16 +284,18 @@ PYBIND11_MODULE(meccano, m)
     "mesh",
     [options](const Array<double>& vertices, const Array<std::int64_t>& faces, double relative_tolerance,
               std::optional<double> tolerance, std::optional<int> threads, int max_level, int max_sweeps,
-              int repair_rounds, int tolerance_retries, int quality_refinement_rounds, double max_work,
-              bool boundary_sliding, std::optional<double> size) {
+              int repair_rounds, int tolerance_retries, double retry_tolerance_factor, int quality_refinement_rounds,
+              double max_work, bool boundary_sliding, std::optional<double> size) {
       return mesh_arrays(vertices, faces,
                          options(relative_tolerance, tolerance, threads, max_level, max_sweeps, repair_rounds,
-                                 tolerance_retries, quality_refinement_rounds, max_work, boundary_sliding, size));
+                                 tolerance_retries, retry_tolerance_factor, quality_refinement_rounds, max_work,
+                                 boundary_sliding, size));
     },
     py::arg("vertices"), py::arg("faces"), py::arg("relative_tolerance") = M3::defaults::relative_tolerance,
     py::arg("tolerance") = py::none(), py::arg("threads") = py::none(), py::arg("max_level") = M3::defaults::max_level,
     py::arg("max_sweeps") = M3::defaults::max_sweeps, py::arg("repair_rounds") = M3::defaults::repair_rounds,
     py::arg("tolerance_retries") = M3::defaults::tolerance_retries,
+    py::arg("retry_tolerance_factor") = M3::defaults::retry_tolerance_factor,
     py::arg("quality_refinement_rounds") = M3::defaults::quality_refinement_rounds, py::arg("max_work") = M3::defaults::max_work,
     py::arg("boundary_sliding") = true, py::arg("size") = py::none(),
     (std::string("Meshes the solid bounded by the closed genus-zero triangle surface (vertices: n x 3, faces: "
@@ -299,14 +304,17 @@ PYBIND11_MODULE(meccano, m)
     "mesh_file",
     [options](const std::string& path, double relative_tolerance, std::optional<double> tolerance,
               std::optional<int> threads, int max_level, int max_sweeps, int repair_rounds, int tolerance_retries,
-              int quality_refinement_rounds, double max_work, bool boundary_sliding, std::optional<double> size) {
+              double retry_tolerance_factor, int quality_refinement_rounds, double max_work, bool boundary_sliding,
+              std::optional<double> size) {
       return mesh_file(path, options(relative_tolerance, tolerance, threads, max_level, max_sweeps, repair_rounds,
-                                     tolerance_retries, quality_refinement_rounds, max_work, boundary_sliding, size));
+                                     tolerance_retries, retry_tolerance_factor, quality_refinement_rounds, max_work,
+                                     boundary_sliding, size));
     },
     py::arg("path"), py::arg("relative_tolerance") = M3::defaults::relative_tolerance, py::arg("tolerance") = py::none(),
     py::arg("threads") = py::none(), py::arg("max_level") = M3::defaults::max_level,
     py::arg("max_sweeps") = M3::defaults::max_sweeps, py::arg("repair_rounds") = M3::defaults::repair_rounds,
     py::arg("tolerance_retries") = M3::defaults::tolerance_retries,
+    py::arg("retry_tolerance_factor") = M3::defaults::retry_tolerance_factor,
     py::arg("quality_refinement_rounds") = M3::defaults::quality_refinement_rounds, py::arg("max_work") = M3::defaults::max_work,
     py::arg("boundary_sliding") = true, py::arg("size") = py::none(),
     (std::string("Meshes the solid bounded by the surface in the file (OFF, OBJ, STL, PLY, ...). ") + returns).c_str());

@@ -56,7 +56,7 @@ struct Options
 {
   std::string input, mesh_file, vtu_file, msh_file, tetgen_prefix, parameterization_file, correspondence_file,
     stats_file, patches_file, flattened_file;
-  std::optional<double> tolerance, relative_tolerance, size, max_memory_gib, max_work;
+  std::optional<double> tolerance, relative_tolerance, size, max_memory_gib, max_work, retry_tolerance_factor;
   std::optional<int> max_level, max_sweeps, sliding_sweeps, repair_rounds, tolerance_retries, quality_rounds;
   std::optional<std::array<int, 3>> cubes;
   int threads = 0;
@@ -77,8 +77,8 @@ const std::string usage = std::string() +
   "                      [--parameterization OUT_CUBE.mesh] [--correspondence OUT.csv]\n"
   "                      [--tolerance ABS | --relative-tolerance REL] [--size H] [--stats OUT.json]\n"
   "                      [--patches OUT.ply] [--flattened OUT.off] [--max-level L] [--max-sweeps S]\n"
-  "                      [--repair-rounds R] [--tolerance-retries T] [--quality-rounds Q] [--max-work W]\n"
-  "                      [--no-sliding] [--cubes N0,N1,N2]\n"
+  "                      [--repair-rounds R] [--tolerance-retries T] [--retry-tolerance-factor F]\n"
+  "                      [--quality-rounds Q] [--max-work W] [--no-sliding] [--cubes N0,N1,N2]\n"
   "                      [--max-memory GIB] [--threads N] [--hausdorff] [--quiet] [--check]\n"
   "  INPUT                  closed genus-zero surface (OFF, OBJ, STL, PLY, ...)\n"
   "  -o OUT.mesh            the tetrahedral mesh (Medit), boundary triangles referenced by cube face id\n"
@@ -102,8 +102,9 @@ const std::string usage = std::string() +
   "  --sliding-sweeps S     sweeps over every vertex with the boundary sliding (default " + std::to_string(M3::defaults::sliding_sweeps) + ")\n"
   "  --repair-rounds R      rounds of bisecting the tetrahedra left inverted (default " + std::to_string(M3::defaults::repair_rounds) + ")\n"
   "  --tolerance-retries T  when every meccano leaves tetrahedra inverted, tries those again with the\n"
-  "                         tolerance times " + number_text(M3::defaults::retry_tolerance_factor) + ", up to T times (0 to 10, default " +
-    std::to_string(M3::defaults::tolerance_retries) + ")\n"
+  "                         tolerance times F, up to T times (0 to 10, default " + std::to_string(M3::defaults::tolerance_retries) + ")\n"
+  "  --retry-tolerance-factor F\n"
+  "                         F above: between 0 and 1 (default " + number_text(M3::defaults::retry_tolerance_factor) + ")\n"
   "  --quality-rounds Q     rounds of bisecting the worst tetrahedra of a valid mesh whose minimum mean\n"
   "                         ratio is below " + number_text(M3::defaults::retry_quality) + ", while it rises (default " +
     std::to_string(M3::defaults::quality_refinement_rounds) + ")\n"
@@ -167,14 +168,19 @@ std::optional<Options> parse(int argc, char** argv, std::string& error)
        : a == "--flattened"     ? o.flattened_file
                                 : o.parameterization_file) = v;
     } else if(a == "--tolerance" || a == "--relative-tolerance" || a == "--size" || a == "--max-memory" ||
-               a == "--max-work") {
+               a == "--max-work" || a == "--retry-tolerance-factor") {
       if(!(v = value(i))) return std::nullopt;
       auto x = number(v, a, a == "--max-work");
       if(!x) return std::nullopt;
+      if(a == "--retry-tolerance-factor" && *x >= 1) {
+        error = a + " must be below 1, not '" + v + "'";
+        return std::nullopt;
+      }
       (a == "--tolerance"    ? o.tolerance
        : a == "--max-memory" ? o.max_memory_gib
        : a == "--max-work"   ? o.max_work
        : a == "--size"       ? o.size
+       : a == "--retry-tolerance-factor" ? o.retry_tolerance_factor
                              : o.relative_tolerance) = *x;
     } else if(a == "--threads" || a == "--max-level" || a == "--max-sweeps" || a == "--sliding-sweeps" ||
               a == "--repair-rounds" || a == "--tolerance-retries" || a == "--quality-rounds") {
@@ -397,6 +403,7 @@ int run(int argc, char** argv)
               .sliding_sweeps(o.sliding_sweeps.value_or(M3::defaults::sliding_sweeps))
               .repair_rounds(o.repair_rounds.value_or(M3::defaults::repair_rounds))
               .tolerance_retries(o.tolerance_retries.value_or(M3::defaults::tolerance_retries))
+              .retry_tolerance_factor(o.retry_tolerance_factor.value_or(M3::defaults::retry_tolerance_factor))
               .quality_refinement_rounds(o.quality_rounds.value_or(M3::defaults::quality_refinement_rounds))
               .max_work(o.max_work.value_or(M3::defaults::max_work))
               .cell_size(o.size.value_or(std::numeric_limits<double>::infinity()))

@@ -184,11 +184,17 @@ never aborts, and never returns a mesh with an inverted tetrahedron as a success
   \cgalParamNEnd
   \cgalParamNBegin{tolerance_retries}
     \cgalParamDescription{when no meccano gives a valid mesh, those that left tetrahedra inverted are tried
-      again with the tolerance times `Meccano_3::defaults::retry_tolerance_factor` (0.8), up to this many
-      times: where the tangles form depends on how the refinement falls on the surface's sharpest features
-      (the root of a thin ear), and a finer mesh falls differently; the result's `tolerance` is the one met}
+      again with the tolerance times `retry_tolerance_factor`, up to this many times: where the tangles
+      form depends on how the refinement falls on the surface's sharpest features (the root of a thin
+      ear), and a finer mesh falls differently; the result's `tolerance` is the one met}
     \cgalParamType{`int`, from 0 to 10}
     \cgalParamDefault{2}
+  \cgalParamNEnd
+  \cgalParamNBegin{retry_tolerance_factor}
+    \cgalParamDescription{the factor each of the `tolerance_retries` applies to the tolerance: a smaller
+      one changes the refinement more at each retry and makes more tetrahedra}
+    \cgalParamType{`double`, in (0, 1)}
+    \cgalParamDefault{`Meccano_3::defaults::retry_tolerance_factor` (0.8)}
   \cgalParamNEnd
   \cgalParamNBegin{quality_refinement_rounds}
     \cgalParamDescription{when the valid mesh kept has a minimum mean ratio below `retry_quality`, its worst

@@ -120,6 +120,10 @@ add_test(NAME cli_tolerance_retries_usage_error
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--tolerance-retries;11;x.off"
                  -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=--tolerance-retries must be a whole number from 0 to 10, not '11'"
                  -P ${MECCANO_EXPECT_RUN})
+add_test(NAME cli_retry_tolerance_factor_usage_error
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--retry-tolerance-factor;1;x.off"
+                 -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=--retry-tolerance-factor must be below 1, not '1'"
+                 -P ${MECCANO_EXPECT_RUN})
 add_test(NAME cli_quality_rounds_usage_error
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${MECCANO_CLI} "-DARGS=--quality-rounds;-1;x.off"
                  -DEXPECTED_STATUS=2 "-DEXPECTED_REGEX=--quality-rounds must be a whole number from 0 to 100000, not '-1'"

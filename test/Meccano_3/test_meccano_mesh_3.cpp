@@ -445,8 +445,9 @@ TEST(MeccanoMesh3, OptimizerWorkBounded)
     EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, np.max_work(bad)).status, M3::Error_code::INVALID_PARAMETER);
 }
 
-// A meccano that leaves tetrahedra inverted is tried again with the tolerance times 0.8, as many
-// times as asked; the report names each try's tolerance, and the one kept is a try of that meccano.
+// A meccano that leaves tetrahedra inverted is tried again with the tolerance times 0.8 (or the factor
+// asked), as many times as asked; the report names each try's tolerance, and the one kept is a try of
+// that meccano.
 TEST(MeccanoMesh3, TangledMeccanosRetriedAtATighterTolerance)
 {
   // A cigar on the cube, with no optimizer visits: the relocation's tangles stay.
@@ -469,6 +470,12 @@ TEST(MeccanoMesh3, TangledMeccanosRetriedAtATighterTolerance)
     if(retries > 0) EXPECT_NE(r.message.find("at 0.8 of the tolerance: inverted_tetrahedra"), std::string::npos) << r.message;
     EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
   }
+  // The factor is an option: each retry multiplies the tolerance by it.
+  const auto halved = CGAL::meccano_mesh_3(cigar, c3t3, untangling_off.tolerance_retries(2).retry_tolerance_factor(0.5));
+  ASSERT_EQ(halved.attempts.size(), 3u) << halved.message;
+  EXPECT_DOUBLE_EQ(halved.attempts[1].tolerance_scale, 0.5);
+  EXPECT_DOUBLE_EQ(halved.attempts[2].tolerance_scale, 0.25);
+  EXPECT_NE(halved.message.find("at 0.25 of the tolerance: inverted_tetrahedra"), std::string::npos) << halved.message;
   // A valid mesh is not made again.
   const Mesh sphere = accepted(icosphere(3));
   const auto valid = CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::tolerance(tolerance).tolerance_retries(3));
@@ -477,6 +484,11 @@ TEST(MeccanoMesh3, TangledMeccanosRetriedAtATighterTolerance)
   EXPECT_DOUBLE_EQ(valid.tolerance, tolerance);
   for(int bad : {-1, 11})
     EXPECT_EQ(CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::tolerance_retries(bad)).status, M3::Error_code::INVALID_PARAMETER);
+  for(double bad : {0., 1., -0.5, std::nan("")}) {
+    const auto r = CGAL::meccano_mesh_3(sphere, c3t3, M3::parameters::retry_tolerance_factor(bad));
+    EXPECT_EQ(r.status, M3::Error_code::INVALID_PARAMETER) << bad;
+    EXPECT_NE(r.message.find("retry_tolerance_factor"), std::string::npos) << r.message;
+  }
 }
 
 // A valid mesh whose minimum quality is below `retry_quality` has its worst tetrahedra bisected and

@@ -122,6 +122,8 @@ std::string read_settings(const NamedParameters& np, Meccano_settings& settings)
   settings.sliding_sweeps = choose_parameter(get_parameter(np, mnp::sliding_sweeps), defaults::sliding_sweeps);
   settings.repair_rounds = choose_parameter(get_parameter(np, mnp::repair_rounds), defaults::repair_rounds);
   settings.tolerance_retries = choose_parameter(get_parameter(np, mnp::tolerance_retries), defaults::tolerance_retries);
+  settings.retry_tolerance_factor =
+    choose_parameter(get_parameter(np, mnp::retry_tolerance_factor), defaults::retry_tolerance_factor);
   settings.quality_refinement_rounds =
     choose_parameter(get_parameter(np, mnp::quality_refinement_rounds), defaults::quality_refinement_rounds);
   settings.max_work = choose_parameter(get_parameter(np, mnp::max_work), defaults::max_work);
@@ -142,6 +144,7 @@ std::string read_settings(const NamedParameters& np, Meccano_settings& settings)
     {settings.sliding_sweeps >= 0, "sliding_sweeps"},
     {settings.repair_rounds >= 0, "repair_rounds"},
     {settings.tolerance_retries >= 0 && settings.tolerance_retries <= 10, "tolerance_retries"},
+    {settings.retry_tolerance_factor > 0 && settings.retry_tolerance_factor < 1, "retry_tolerance_factor"},
     {settings.quality_refinement_rounds >= 0, "quality_refinement_rounds"},
     {settings.max_work >= 0, "max_work"}};
   std::string out_of_range;

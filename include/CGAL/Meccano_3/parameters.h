@@ -41,6 +41,7 @@ namespace internal_np {
   X(sliding_sweeps)                                                                                   \
   X(repair_rounds)                                                                                    \
   X(tolerance_retries)                                                                                \
+  X(retry_tolerance_factor)                                                                           \
   X(quality_refinement_rounds)                                                                        \
   X(max_work)                                                                                         \
   X(cell_size)                                                                                        \

@@ -111,12 +111,19 @@ def test_bad_inputs_raise_the_documented_error():
 
 
 def test_a_tangled_run_is_retried_at_a_tighter_tolerance():
-    # With no optimizer work the relocation's tangles stay: tried at the tolerance, then at 0.8 of it.
+    # With no optimizer work the relocation's tangles stay: tried at the tolerance, then at 0.8 of it (or
+    # at the factor asked); a factor of 1 is refused.
     for retries in (0, 1):
         with pytest.raises(meccano.MeccanoError) as error:
             meccano.mesh_file(os.path.join(DATA, "sphere.off"), max_work=0, tolerance_retries=retries)
         assert error.value.code == "inverted_tetrahedra"
         assert ("at 0.8 of the tolerance: inverted_tetrahedra" in str(error.value)) == (retries == 1), str(error.value)
+    with pytest.raises(meccano.MeccanoError) as error:
+        meccano.mesh_file(os.path.join(DATA, "sphere.off"), max_work=0, tolerance_retries=1, retry_tolerance_factor=0.5)
+    assert "at 0.5 of the tolerance: inverted_tetrahedra" in str(error.value), str(error.value)
+    with pytest.raises(meccano.MeccanoError) as error:
+        meccano.mesh_file(os.path.join(DATA, "sphere.off"), retry_tolerance_factor=1.0)
+    assert error.value.code == "invalid_parameter", str(error.value)
 
 
 def test_the_quality_refinement_rounds_are_an_option():
