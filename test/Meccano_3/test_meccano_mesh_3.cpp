@@ -344,11 +344,11 @@ TEST(MeccanoMesh3, UnitsMemoryLimitAndStop)
 // the size (to two units in the last place near 1e12) and the qualities to 1e-9.
 TEST(MeccanoMesh3, SphereMeshedAlikeAtAnyScaleAndOffset)
 {
-  auto moved = [](Mesh m, double scale, double offset) {
-    for(auto v : vertices(m)) {
-      const Point& p = m.point(v);
-      m.point(v) = Point(p.x() * scale + offset, p.y() * scale + offset, p.z() * scale + offset);
-    }
+  auto affine = [](const Point& p, double scale, double offset) {
+    return Point(p.x() * scale + offset, p.y() * scale + offset, p.z() * scale + offset);
+  };
+  auto moved = [&](Mesh m, double scale, double offset) {
+    for(auto v : vertices(m)) m.point(v) = affine(m.point(v), scale, offset);
     return m;
   };
   const auto options = M3::parameters::relative_tolerance(M3::defaults::relative_tolerance);
@@ -361,8 +361,7 @@ TEST(MeccanoMesh3, SphereMeshedAlikeAtAnyScaleAndOffset)
     M3::Tetrahedron_soup<Point> a_moved = a->soup;
     double apart = 0;
     for(std::size_t i = 0; i < a->soup.points.size(); ++i) {
-      const Point& p = a->soup.points[i];
-      a_moved.points[i] = Point(p.x() * scale + offset, p.y() * scale + offset, p.z() * scale + offset);
+      a_moved.points[i] = affine(a->soup.points[i], scale, offset);
       for(int k = 0; k < 3; ++k) apart = std::max(apart, std::abs(b->soup.points[i][k] - a_moved.points[i][k]));
     }
     EXPECT_LE(apart, point_tolerance * scale) << name;

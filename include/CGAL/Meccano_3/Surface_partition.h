@@ -503,7 +503,6 @@ struct Border_path_cost
   {
     return length != o.length ? length < o.length : deviation < o.deviation;
   }
-  bool operator>(const Border_path_cost& o) const { return o < *this; }
 };
 
 // The quanta of `Border_path_cost`: powers of two (exact in any units) about 2^-30 of the longest edge
